@@ -272,11 +272,35 @@ _STRING_KEYS = {
 _AXES = ("body", "stability")
 _SECTIONS = ("aircraft",) + tuple(SCHEMA)
 _POSITIVE = ("S", "cbar", "b", "m", "Ixx", "Iyy", "Izz", "V", "qbar", "mach")
-#: Bounds no airplane's data go beyond: (low, high, what the value is).
+#: Bounds no airplane's data go beyond, from a small model airplane (0.01 kg, 0.001 m^2) to beyond the
+#: largest transport (An-225: 640 t, 905 m^2, 88 m span): (low, high, what the value is).  Values outside
+#: are refused at load time, so that nothing downstream overflows; :func:`flightdyn.check.check`
+#: warns about the merely unusual.
 _PLAUSIBLE = {
+    "S": (1e-3, 1e4, "a wing area in m^2"),
+    "cbar": (1e-2, 100.0, "a mean aerodynamic chord in m"),
+    "b": (1e-2, 1000.0, "a wing span in m"),
+    "m": (1e-2, 1e7, "a mass in kg"),
+    "Ixx": (1e-8, 1e11, "a moment of inertia in kg m^2"),
+    "Iyy": (1e-8, 1e11, "a moment of inertia in kg m^2"),
+    "Izz": (1e-8, 1e11, "a moment of inertia in kg m^2"),
+    "Ixz": (-1e11, 1e11, "a product of inertia in kg m^2"),
+    "h": (-1000.0, 100_000.0, "an altitude in m"),
+    "V": (0.1, 5000.0, "a true airspeed in m/s"),
+    "qbar": (1e-3, 1e7, "a dynamic pressure in Pa"),
     "mach": (0.0, 10.0, "a Mach number"),
     "cg": (-1.0, 2.0, "a fraction of cbar aft of the wing's leading edge (0.25 = quarter chord)"),
 }
+#: The largest magnitude of a dimensionless coefficient or derivative (per radian) any airplane has.
+COEFFICIENT_BOUND = 1000.0
+#: Keys that are angles (plain numbers in radians, or "... deg").
+ANGLE_KEYS = frozenset({"alpha", "gamma", "de_min", "de_max", "ih_min", "ih_max", "da_max", "dr_max", "alpha_max"})
+#: Keys that are derivatives per angle (plain numbers per radian, or "... 1/deg").
+PER_ANGLE_KEYS = frozenset(
+    k for section, keys in SCHEMA.items() if section != "limits" for k, (_u, d) in keys.items() if "per rad" in d
+)
+_COEFFICIENTS = tuple(k for s in ("steady", "longitudinal", "lateral", "control") for k in SCHEMA[s])
+_LIMITS = tuple(SCHEMA["limits"])
 
 T = TypeVar("T")
 
@@ -581,6 +605,8 @@ def _to_si(raw: Any, si: str, src: str, fld: str) -> float:
                 if q.dimensionality != ureg.Quantity(1.0, want).dimensionality:
                     wanted = f"units of {want}" if si else "a dimensionless quantity (angles in rad or deg)"
                     raise DataError(src, fld, raw, f"expected {wanted}, got units of {q.dimensionality}")
+                if not si:
+                    _check_angle_power(q, fld, src, raw, unit)
                 value = q.to(want).magnitude
             except DataError:
                 raise
@@ -595,6 +621,34 @@ def _to_si(raw: Any, si: str, src: str, fld: str) -> float:
     if not math.isfinite(value):
         raise DataError(src, fld, raw, "expected a finite number, not NaN or infinity")
     return value
+
+
+def _angle_power(q) -> int:
+    """The power of the angle in a dimensionless pint quantity: 1 for deg, -1 for 1/deg, 0 for ppm."""
+    return int(round(dict(q.to_root_units().units._units).get("radian", 0)))
+
+
+def _check_angle_power(q, fld: str, src: str, raw: Any, unit: str) -> None:
+    """A dimensionless key's unit must be the kind the key is: an angle, a derivative per angle, or a
+    pure number.  pint takes radians for dimensionless, so "-0.358 deg" would pass for a derivative."""
+    key = fld.partition(".")[2]
+    power = _angle_power(q)
+    if key in ANGLE_KEYS:
+        if power != 1:
+            raise DataError(src, fld, raw, f'expected an angle (a plain number of radians, or "... deg"), not {unit}')
+    elif key in PER_ANGLE_KEYS:
+        if power != -1:
+            hint = f' (did you mean "{q.magnitude:g} 1/{unit}"?)' if power == 1 else ""
+            raise DataError(
+                src,
+                fld,
+                raw,
+                f'expected a derivative per angle (a plain number per radian, or "... 1/deg"), not {unit}{hint}',
+            )
+    elif power != 0:
+        raise DataError(
+            src, fld, raw, f"expected a pure number (a coefficient or a fraction), written without a unit, not {unit}"
+        )
 
 
 def principal_inertias(Ixx, Iyy, Izz, Ixz) -> np.ndarray:
@@ -619,6 +673,11 @@ def physical_violations(values: Mapping[str, Any]):
     and ``expected`` what the value should be.  Used by :func:`from_dict`,
     :meth:`Aircraft.replace` and :mod:`flightdyn.sweep`.
     """
+    for key in _KEYS:
+        x = np.asarray(values[key], dtype=float)
+        bad = np.isnan(x) if key in _LIMITS else ~np.isfinite(x)
+        if np.any(bad):
+            yield f"{SECTION_OF[key]}.{key}", bad, "expected a finite number, not NaN or infinity"
     for key in _POSITIVE:
         bad = ~(np.asarray(values[key]) > 0)
         if np.any(bad):
@@ -632,6 +691,15 @@ def physical_violations(values: Mapping[str, Any]):
                 bad,
                 f"no airplane has this value: expected {what}, between {low:g} and {high:g}",
             )
+    for key in _COEFFICIENTS:
+        bad = ~(np.abs(np.asarray(values[key])) <= COEFFICIENT_BOUND)
+        if np.any(bad):
+            yield (
+                f"{SECTION_OF[key]}.{key}",
+                bad,
+                f"no airplane has this value: expected a coefficient of magnitude at most {COEFFICIENT_BOUND:g} "
+                "(per radian for a derivative)",
+            )
     for key in ("alpha", "gamma"):
         bad = ~(np.abs(np.asarray(values[key])) < math.pi / 2)
         if np.any(bad):
@@ -640,6 +708,11 @@ def physical_violations(values: Mapping[str, Any]):
                 bad,
                 "expected an angle between -90 and 90 deg (radians if a plain number)",
             )
+    for key in _LIMITS:
+        x = np.asarray(values[key], dtype=float)
+        bad = np.isfinite(x) & ~(np.abs(x) <= math.pi / 2)
+        if np.any(bad):
+            yield f"limits.{key}", bad, "expected an angle between -90 and 90 deg (radians if a plain number)"
     for low, high in (("de_min", "de_max"), ("ih_min", "ih_max")):
         bad = ~((np.asarray(values[low]) <= 0) & (np.asarray(values[high]) >= 0))
         if np.any(bad):
@@ -675,11 +748,11 @@ def physical_violations(values: Mapping[str, Any]):
 
 def _hint(key: str, value: float, written: Any) -> str:
     """A likely cause of an impossible value, or ''."""
-    if key in _PLAUSIBLE:
+    if key in ("cg", "mach"):
         low, high, _ = _PLAUSIBLE[key]
         if low <= value / 100 <= high:
             return f"; did you mean {value / 100:g} (not a percentage)?"
-    if key in ("alpha", "gamma") and not isinstance(written, str) and abs(value) < 90:
+    if key in ANGLE_KEYS and not isinstance(written, str) and abs(value) < 360:
         return f'; plain numbers are radians: for degrees write "{value:g} deg"'
     return ""
 

@@ -38,6 +38,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from .aircraft import SCHEMA, SECTION_OF, Aircraft
 from .atmosphere import GAMMA_AIR, isa
 
@@ -291,6 +293,45 @@ def check(ac: Aircraft) -> list[Finding]:
     # --- repeated runs across the coefficient tables ---------------------------
     seq = [(s, k, v[k]) for s in _TABLES for k in SCHEMA[s]]
     out.extend(_repeated_runs(seq))
+    out.extend(_unstable_modes(ac))
+    return out
+
+
+#: Modes whose divergence no level of MIL-F-8785C allows (a divergent spiral is allowed a time to double),
+#: with the data that most often cause it.
+_NO_DIVERGENCE = {
+    "short-period": ("clause 3.2.2.1.2 (zeta_sp >= 0.15 even at Level 3)", ("Cmalpha", "Cmq", "cg")),
+    "dutch-roll": ("clause 3.3.1.1 (zeta_d >= 0 even at Level 3)", ("Cnbeta", "Cnr", "Clbeta")),
+    "roll": ("clause 3.3.1.2 (a time constant of at most 10 s even at Level 3)", ("Clp", "Clbeta")),
+}
+
+
+def _unstable_modes(ac: Aircraft) -> list[Finding]:
+    """A warning for each mode that diverges where the specification allows no divergence."""
+    from .modes import modes
+
+    out = []
+    try:
+        found = modes(ac)
+    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        return [Finding("error", "modes", (), f"the modes cannot be computed from these data: {exc}")]
+    for name, (clause, keys) in _NO_DIVERGENCE.items():
+        group = found["longitudinal"] if name == "short-period" else found["lateral"]
+        m = group.get(name)
+        if m is None:
+            continue
+        worst = max(z.real for z in m.eigenvalues)
+        if worst >= 0:
+            doubles = f", doubling in {math.log(2) / worst:.3g} s" if worst > 0 else ""
+            out.append(
+                Finding(
+                    "warning",
+                    "unstable-mode",
+                    tuple(_f(k) for k in keys),
+                    f"the {name} diverges (root {worst:+.4g} 1/s{doubles}), which no level of MIL-F-8785C "
+                    f"allows: {clause}; look at {', '.join(keys)}",
+                )
+            )
     return out
 
 

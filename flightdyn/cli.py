@@ -201,6 +201,63 @@ WATCH_HINT = (
 )
 
 
+def _input_file(name_or_path: str):
+    """The data file that AIRCRAFT names (a path, or a bundled set's file), or None."""
+    from pathlib import Path
+
+    from .aircraft import bundled_path
+
+    path = Path(name_or_path)
+    if path.exists():
+        return path
+    candidate = bundled_path(name_or_path)
+    return candidate if candidate.exists() else None
+
+
+def _check_output(path, force: bool, data_file) -> None:
+    """Refuse an output that would lose a file: the data file, anything but a regular file, or an
+    existing file without ``--force``.  Raises :class:`UsageError` naming the file."""
+    import os
+    import stat
+
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        info = None
+    if path.is_symlink() and info is None:
+        raise UsageError(f"animate: {path} is a broken symbolic link; give another output file")
+    if info is not None:
+        if data_file is not None and os.path.samefile(path, data_file):
+            raise UsageError(f"animate: {path} is the data file being read; give another output file")
+        if stat.S_ISDIR(info.st_mode):
+            raise UsageError(f"animate: {path} is a folder; --mode writes one .rrd file (give its path)")
+        if not stat.S_ISREG(info.st_mode):
+            raise UsageError(
+                f"animate: {path} is not a regular file (a device, FIFO or socket); animate writes only "
+                "regular files, --force or not"
+            )
+        if not force:
+            raise UsageError(f"animate: {path} exists; add --force to replace it")
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise UsageError(f"animate: cannot write {path}: {folder} is a file, not a folder")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise UsageError(f"animate: cannot write {path}: permission denied in {folder}")
+
+
+def _bundled_747(ac) -> bool:
+    """True when ``ac`` holds the same data as one of the bundled data sets."""
+    from .aircraft import SECTION_OF
+
+    for name in bundled():
+        other = load(name)
+        if all(getattr(ac, k) == getattr(other, k) for k in SECTION_OF):
+            return True
+    return False
+
+
 def _animate(ac, args):
     from pathlib import Path
 
@@ -211,6 +268,8 @@ def _animate(ac, args):
     if args.all == bool(args.mode):
         raise UsageError("animate: give exactly one of --mode NAME or --all")
     out = Path(args.output)
+    data_file = _input_file(args.aircraft)
+    skipped = []
     if args.all:
         if out.exists() and not out.is_dir():
             raise UsageError(
@@ -218,19 +277,30 @@ def _animate(ac, args):
                 "recording into the folder given by -o"
             )
         names = list(recordings.NAMES)
+        if not _bundled_747(ac):
+            skipped = [n for n in names if recordings.RECORDINGS[n].data_sets]
+            names = [n for n in names if n not in skipped]
         targets = [(name, out / f"{name}.rrd") for name in names]
     else:
         if args.mode not in recordings.RECORDINGS:
             raise UsageError(f"animate: unknown mode '{args.mode}': expected one of {', '.join(recordings.NAMES)}")
-        if out.is_dir():
-            raise UsageError(f"animate: {out} is a folder; --mode writes one .rrd file (give its path)")
+        sets = recordings.RECORDINGS[args.mode].data_sets
+        if sets and not _bundled_747(ac):
+            raise UsageError(
+                f"animate: '{args.mode}' compares the bundled data sets {' and '.join(sets)}, not the airplane "
+                f"given ({ac.name}); it is written only for a bundled data set"
+            )
         targets = [(args.mode, out)]
+    for _, path in targets:  # every target checked before the first is written
+        _check_output(path, args.force, data_file)
     written = []
     for name, path in targets:
         try:
             viz.save(ac, name, path)
         except ValueError as exc:  # e.g. a mode this aircraft does not have
             raise UsageError(f"animate: {exc}") from None
+        except RuntimeError as exc:  # rerun's own errors
+            raise UsageError(f"animate: cannot write {path}: {str(exc).splitlines()[0]}") from None
         rec = recordings.RECORDINGS[name]
         written.append(
             {
@@ -245,8 +315,17 @@ def _animate(ac, args):
             }
         )
     if args.json:
-        return {"aircraft": ac.name, "recordings": written}
+        doc = {"aircraft": ac.name, "recordings": written}
+        if skipped:
+            sets = {n: ", ".join(recordings.RECORDINGS[n].data_sets) for n in skipped}
+            doc["skipped"] = [{"recording": n, "reason": f"compares bundled data sets: {sets[n]}"} for n in skipped]
+        return doc
     lines = [f"{w['file']}  {w['bytes'] / 1024:.0f} KiB  ({w['title']}, {w['duration']:g} s)" for w in written]
+    lines += [
+        f"not written: {n} (it compares the bundled data sets {', '.join(recordings.RECORDINGS[n].data_sets)}, "
+        "not this airplane)"
+        for n in skipped
+    ]
     return "\n".join(lines + ["", WATCH_HINT.replace("FILE.rrd", str(written[0]["file"]))])
 
 
@@ -438,6 +517,12 @@ def _parser() -> argparse.ArgumentParser:
     )
     an.add_argument("--all", action="store_true", help="every recording, into the folder given by -o")
     an.add_argument("-o", "--output", required=True, help="output .rrd file (or folder with --all)")
+    an.add_argument(
+        "--force",
+        action="store_true",
+        help="replace existing .rrd files (never the data file, a folder or a device); without it an existing "
+        "output is an error",
+    )
     return p
 
 
@@ -456,13 +541,20 @@ def _os_error(exc: OSError) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
+    import warnings
+
     args = _parser().parse_args(argv)
     try:
-        if args.needs_aircraft:
-            ac = load(args.aircraft)
-            result = args.func(ac, args)
-        else:
-            result = args.func(args)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            if args.needs_aircraft:
+                ac = load(args.aircraft)
+                result = args.func(ac, args)
+            else:
+                result = args.func(args)
+        for w in caught:  # one line each, without Python's source line
+            if not issubclass(w.category, DeprecationWarning):
+                print(f"flightdyn: warning: {w.message}", file=sys.stderr)
     except DataError as exc:
         print(f"flightdyn: error: {exc}", file=sys.stderr)
         return EXIT_DATA
@@ -476,10 +568,15 @@ def main(argv: list[str] | None = None) -> int:
     if isinstance(result, tuple):
         result, status = result
     if result is not None:
-        if isinstance(result, (dict, list)):
-            print(json.dumps(result, indent=2, allow_nan=False))
-        else:
-            print(result)
+        text = json.dumps(result, indent=2, allow_nan=False) if isinstance(result, (dict, list)) else result
+        try:
+            print(text)
+            sys.stdout.flush()
+        except BrokenPipeError:  # `flightdyn modes ... | head -1`: the reader has gone, end quietly
+            import os
+
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
     return status
 
 

@@ -146,7 +146,8 @@ def sweep_levels(res: SweepResult, nalpha, category: str) -> dict[str, np.ndarra
         else:
             out["dutch-roll"][i] = hq.FAILS if math.isfinite(dr["t_double"][i]) else UNRATED_CODE
         if flat["roll"]["kind"][i] == "real":
-            out["roll"][i] = hq.level_roll(flat["roll"]["tau"][i], category)
+            divergent = math.isfinite(flat["roll"]["t_double"][i])  # a roll that diverges fails 3.3.1.2
+            out["roll"][i] = hq.FAILS if divergent else hq.level_roll(flat["roll"]["tau"][i], category)
             out["spiral"][i] = hq.level_spiral(_nan_to_none(flat["spiral"]["t_double"][i]), category)
         else:
             level = hq.level_roll_spiral(rs_zw[i], category)

@@ -46,6 +46,7 @@ every result also carries a ``feasible`` mask, for curves.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -55,6 +56,9 @@ from .aircraft import AircraftData
 __all__ = [
     "SURFACES",
     "TrimLimitError",
+    "TrimWarning",
+    "SANITY",
+    "MACH_VALIDITY",
     "normal_force_slope",
     "neutral_point",
     "static_margin",
@@ -82,7 +86,23 @@ _NAMES = {"ih": "the stabiliser", "de": "the elevator"}
 
 
 class TrimLimitError(ValueError):
-    """Steady flight would need more control travel or angle of attack than the data's limits allow."""
+    """Steady flight would need more control travel or angle of attack than the data's limits allow,
+    or than any airplane could have (:data:`SANITY`), or the data cannot trim at all."""
+
+
+class TrimWarning(UserWarning):
+    """A trim outside the data's validity: a speed whose Mach number is far from the data's."""
+
+
+#: Bounds that hold for every airplane, applied whether or not the data have a ``[limits]`` section:
+#: the largest angle of attack (deg) at which a linear lift curve could still hold (every wing has
+#: stalled by 30 deg), the largest deflection of a trimming surface (deg; elevators travel about
+#: 25-30 deg, stabilisers about 15 deg) and the largest lift coefficient of any trimmed wing (transports
+#: with flaps down reach about 2.5-3; no fixed wing trims at 3.5).
+SANITY = {"alpha_deg": 30.0, "deflection_deg": 35.0, "CL": 3.5}
+#: A speed whose Mach number differs from the data's by more than this is outside the data's validity:
+#: the derivatives are those of one Mach number (compressibility changes them), so trim warns.
+MACH_VALIDITY = 0.15
 
 
 def _out(x):
@@ -320,10 +340,43 @@ def _speeds(ac: AircraftData, speed):
     return V
 
 
-def _limit_reasons(ac, surface, alpha, deflection) -> list[tuple[np.ndarray, str]]:
+#: The first reasons of :func:`_limit_reasons` are the data-independent ones (a singular system, SANITY).
+_N_SANITY = 5
+
+
+def _limit_reasons(ac, surface, alpha, deflection, CL, CD, det) -> list[tuple[np.ndarray, str]]:
     low, high = (ac.ih_min, ac.ih_max) if surface == "ih" else (ac.de_min, ac.de_max)
     key = "ih" if surface == "ih" else "de"
+    a_max, d_max = math.radians(SANITY["alpha_deg"]), math.radians(SANITY["deflection_deg"])
+    moment = "Cmih" if surface == "ih" else "Cmde"
+    singular = np.broadcast_to(~(np.abs(det) > 0), np.shape(alpha))
+    sane = ~singular
     return [
+        (
+            singular,
+            f"{_NAMES[surface]} cannot trim: CLalpha {moment} - CL{key} Cmalpha = 0 (the surface changes no "
+            f"pitching moment independently of the lift; {moment} = {getattr(ac, moment):g})",
+        ),
+        (
+            sane & ~(np.abs(alpha) <= a_max),
+            "alpha would be {a:.1f} deg, beyond "
+            + f"{SANITY['alpha_deg']:g} deg, where no airplane's lift is linear (steady flight impossible)",
+        ),
+        (
+            sane & ~(np.abs(deflection) <= d_max),
+            f"{key} would be " + "{d:.1f} deg, beyond " + f"{SANITY['deflection_deg']:g} deg, more than any "
+            "trimming surface moves",
+        ),
+        (
+            sane & ~(np.asarray(CL) <= SANITY["CL"]),
+            "the lift coefficient would be {cl:.2f}, above " + f"{SANITY['CL']:g}, more than any wing trims at "
+            "(the speed is too low for the weight)",
+        ),
+        (
+            sane & ~(np.asarray(CD) > 0),
+            "the drag coefficient would be {cd:.4f}: no airplane has negative drag, so the linear drag polar "
+            "of the data does not hold this far from their flight condition",
+        ),
         (
             alpha > ac.alpha_max,
             "alpha would be {a:.2f} deg, above alpha_max = " + f"{_deg(ac.alpha_max):g} deg",
@@ -421,25 +474,45 @@ def trim(
     r1 = CW - ac.CL0 - k * ac.CLu * uhat
     r2 = -ac.Cm0 - ac.CmT1 - k * (ac.Cmu + ac.CmTu) * uhat
     det = ac.CLalpha * Cmd - CLd * ac.Cmalpha
-    alpha = (r1 * Cmd - CLd * r2) / det
-    delta = (ac.CLalpha * r2 - ac.Cmalpha * r1) / det
+    with np.errstate(divide="ignore", invalid="ignore"):
+        alpha = (r1 * Cmd - CLd * r2) / det
+        delta = (ac.CLalpha * r2 - ac.Cmalpha * r1) / det
+    alpha, delta = np.broadcast_arrays(alpha, delta)
+    alpha = np.where(np.abs(det) > 0, alpha, np.nan)
+    delta = np.where(np.abs(det) > 0, delta, np.nan)
     CD = ac.CD0 + ac.CDalpha * alpha + CDd * delta + k * ac.CDu * uhat
     CT = CD + ac.m * ac.g * np.sin(ac.gamma) / (q * ac.S)
-    reasons = _limit_reasons(ac, s, alpha, delta)
+    reasons = _limit_reasons(ac, s, alpha, delta, CW, CD, det)
     bad = np.zeros(np.shape(V), dtype=bool)
     for mask, _ in reasons:
         bad = bad | mask
     violations: tuple = ()
     if np.any(bad):
         i = np.unravel_index(int(np.argmax(bad)), np.shape(bad)) if np.ndim(bad) else ()
+        cl, cd = np.broadcast_to(CW, np.shape(bad)), np.broadcast_to(CD, np.shape(bad))
+        hit = [np.broadcast_to(np.asarray(mask), np.shape(bad))[i] for mask, _ in reasons]
+        if any(hit[:_N_SANITY]):  # beyond what any airplane can do: the data's own limits say nothing more
+            hit = hit[:_N_SANITY] + [False] * (len(hit) - _N_SANITY)
         violations = tuple(
-            text.format(a=_deg(alpha[i]), d=_deg(delta[i])) for mask, text in reasons if np.asarray(mask)[i]
+            text.format(a=_deg(alpha[i]), d=_deg(delta[i]), cl=float(cl[i]), cd=float(cd[i]))
+            for (_, text), h in zip(reasons, hit)
+            if h
         )
         if check:
             raise TrimLimitError(
-                f"{ac.name} cannot be trimmed with {_NAMES[s]} at {float(V[i]):.1f} m/s within the data's limits: "
-                + "; ".join(violations)
+                f"{ac.name} cannot be trimmed with {_NAMES[s]} at {float(V[i]):.1f} m/s: " + "; ".join(violations)
             )
+    mach = ac.mach * V / ac.V
+    far = np.abs(mach - ac.mach) > MACH_VALIDITY
+    if np.any(far):
+        worst = float(np.ravel(mach)[int(np.argmax(np.ravel(np.abs(mach - ac.mach))))])
+        warnings.warn(
+            f"{ac.name}: trim at Mach {worst:.2f}, far from the data's Mach {ac.mach:.3g} (more than "
+            f"{MACH_VALIDITY:g} away): the derivatives hold near one Mach number, so this trim is an "
+            "extrapolation" + ("; beyond Mach 1 it is meaningless" if worst >= 1 > ac.mach else ""),
+            TrimWarning,
+            stacklevel=2,
+        )
 
     return TrimPoint(
         aircraft=getattr(ac, "name", ""),
@@ -452,7 +525,7 @@ def trim(
         CTx=_out(CT),
         thrust=_out(CT * q * ac.S),
         qbar=_out(q),
-        mach=_out(ac.mach * V / ac.V),
+        mach=_out(mach),
         feasible=bool(~bad) if np.ndim(bad) == 0 else ~bad,
         violations=violations,
     )

@@ -305,8 +305,12 @@ def cap(wn_sp: float, nalpha: float) -> float:
     """Control anticipation parameter ``wn_sp**2 / (n/alpha)``, :data:`CAP_UNIT`.
 
     It measures the initial pitch acceleration per unit of steady normal
-    acceleration that a pilot feels after a step of elevator.
+    acceleration that a pilot feels after a step of elevator.  NaN when
+    ``nalpha`` is not positive (an airplane whose lift does not grow with the
+    angle of attack has no CAP; :func:`assess` then fails the clause).
     """
+    if not nalpha > 0:
+        return math.nan
     return wn_sp * wn_sp / nalpha
 
 
@@ -558,10 +562,22 @@ def _short_period(sp: Mode, nalpha: float, category: str) -> list[Assessment]:
         zeta, note = -(r1 + r2) / (2 * wn), "two stable real roots: zeta and wn of (s - r1)(s - r2)"
     else:
         wn, zeta = sp.wn, sp.zeta
+    c = cap(wn, nalpha)
     out = [
         _rated("short-period", "zeta_sp", zeta, "-", level_short_period_damping(zeta, category), rz, note),
-        _rated("short-period", "wn_sp^2/(n/alpha)", cap(wn, nalpha), CAP_UNIT, _level(cap(wn, nalpha), rf), rf, note),
+        _rated("short-period", "wn_sp^2/(n/alpha)", c, CAP_UNIT, _level(c, rf), rf, note),
     ]
+    if math.isnan(c):
+        out[1] = _rated(
+            "short-period",
+            "wn_sp^2/(n/alpha)",
+            c,
+            CAP_UNIT,
+            FAILS,
+            rf,
+            f"fails: n/alpha = {nalpha:.3g} g/rad, so the load factor does not follow the angle of attack "
+            "(CLalpha <= 0) and the CAP is undefined",
+        )
     if "short-period-wn" in R:
         floor = R["short-period-wn"]
         wn_level = next((lv for lv in sorted(floor.levels) if _within(wn, floor.levels[lv])), 3)
@@ -685,7 +701,17 @@ def assess_modes(m: dict, nalpha: float, category: str = "B") -> list[Assessment
             )
         )
     roll = lat.get("roll")
-    if roll is not None and roll.tau is None and roll.zeta is not None and roll.zeta * roll.wn > 0:
+    if roll is not None and max(z.real for z in roll.eigenvalues) >= 0:
+        # Table VII limits the time constant of a roll that converges; it allows no divergence.
+        lam = max(z.real for z in roll.eigenvalues)
+        t2 = math.log(2) / lam if lam > 0 else math.inf
+        note = (
+            f"divergent: the roll root is {lam:+.3g} 1/s (bank and roll rate double in {t2:.3g} s); "
+            f"clause 3.3.1.2 limits the time constant of a converging roll (Level 3: tau_R <= "
+            f"{R['roll'].levels[3][1]:g} s) and allows no divergence"
+        )
+        out.append(_rated("roll", "T2 (divergent)", t2, "s", FAILS, R["roll"], note))
+    elif roll is not None and roll.tau is None and roll.zeta is not None and roll.zeta * roll.wn > 0:
         # a closed loop's filter root merged with the roll root (flightdyn.augmentation.closed_loop_modes)
         tau = 1.0 / (roll.zeta * roll.wn)
         note = "roll root merged with a closed loop's filter root into an oscillation: rated on the time "

@@ -95,6 +95,9 @@ class Recording:
     still_time : float or None
         The time of the still picture, s, where the automatic choice
         (:meth:`Scene.frame_of_largest_excursion`) would miss the mode.
+    data_sets : tuple of str
+        The bundled data sets a comparison flies in place of the given
+        airplane (empty: it flies the given airplane).
     """
 
     name: str
@@ -108,6 +111,7 @@ class Recording:
     control_text: tuple = ("", "")
     build: Callable | None = field(default=None, repr=False)
     still_time: float | None = None
+    data_sets: tuple = ()
 
     @property
     def playing(self) -> str:
@@ -943,6 +947,7 @@ RECORDINGS: Mapping[str, Recording] = MappingProxyType(
                 1.0,
                 "envelope",
                 build=_dutch_roll_pair_scene,
+                data_sets=DUTCH_ROLL_PAIR,
             ),
             Recording(
                 "dutch-roll-yaw-damper",

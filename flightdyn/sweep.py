@@ -112,7 +112,11 @@ def _check(values: Mapping[str, np.ndarray]) -> None:
     for fld, bad, expected in physical_violations(values):
         n = int(np.count_nonzero(bad))
         first = tuple(np.argwhere(np.broadcast_to(bad, np.shape(bad)))[0].tolist()) if np.ndim(bad) else ()
-        raise ValueError(f"sweep: {fld}: {expected}; {n} case(s) fail, the first at index {first}")
+        key = fld.partition(".")[2]
+        shown = ""
+        if key in values:
+            shown = f" ({key} = {float(np.broadcast_to(values[key], np.shape(bad))[first]):g})"
+        raise ValueError(f"sweep: {fld}: {expected}; {n} case(s) fail, the first at index {first}{shown}")
 
 
 def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:

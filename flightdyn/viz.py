@@ -26,6 +26,7 @@ with the book's build, in ``tools/``.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
@@ -73,6 +74,8 @@ __all__ = [
     "comparison_positions",
     "save",
     "save_all",
+    "write_file",
+    "recording_bytes",
     "show",
 ]
 
@@ -219,7 +222,7 @@ def log(sc: Scene, aircraft_name: str):
     for i, body in enumerate(sc.bodies):
         drawing = airframe(body.aircraft)
         to_datum = Rotation.from_euler("y", body.aircraft.alpha)  # stability axes -> fuselage datum
-        entity = f"world/{body.label}"
+        entity = f"world/{rr.escape_entity_path_part(body.label)}"
         caps, mesh = drawing["capsules"], drawing["mesh"]
         colour = {"solid": None, "ghost": GHOST, "twin": TWIN}[body.style]
         cap_colours = caps["colors"] if colour is None else np.tile(colour, (len(caps["colors"]), 1))
@@ -273,7 +276,7 @@ def log(sc: Scene, aircraft_name: str):
             )
             _log_trail(
                 rec,
-                f"world/trail/{body.label}",
+                f"world/trail/{rr.escape_entity_path_part(body.label)}",
                 sc.t,
                 path,
                 sc.trail_band,
@@ -283,7 +286,7 @@ def log(sc: Scene, aircraft_name: str):
             )
     for plot in sc.plots:
         for name, legend, values, colour in plot.series:
-            entity = f"states/{plot.key}/{name}"
+            entity = f"states/{plot.key}/{rr.escape_entity_path_part(name)}"
             rec.log(entity, rr.SeriesLines(names=legend, colors=[colour], widths=1.5), static=True)
             rec.send_columns(entity, indexes=time, columns=rr.Scalars.columns(scalars=np.asarray(values)))
     rec.log("about", rr.TextDocument(sc.description, media_type=rr.MediaType.MARKDOWN), static=True)
@@ -330,15 +333,63 @@ def comparison_recording(
     return log(sc, ac.name)
 
 
-def save(ac: Aircraft, name: str, path: str | os.PathLike) -> Path:
-    """Write one recording to an ``.rrd`` file and return its path."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    rec = recording(ac, name)
-    rec.save(str(path))
-    rec.flush()
+def recording_bytes(rec) -> bytes:
+    """The ``.rrd`` bytes of a buffered recording (everything logged so far), and close it."""
+    stream = rec.binary_stream()
+    data = stream.read(flush=True)
     rec.disconnect()
+    if not data:  # pragma: no cover - rerun always writes a header
+        raise RuntimeError("rerun returned an empty recording")
+    return bytes(data)
+
+
+def write_file(path: str | os.PathLike, data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically: into a temporary file in the same folder, then renamed.
+
+    A failure (a full disk, no permission, an interrupted run) leaves ``path``
+    as it was, or absent, and removes the temporary file; it never leaves a
+    partial file.  ``path`` itself must be absent or a regular file: a folder,
+    a device such as ``/dev/full`` or a FIFO is never renamed over
+    (:class:`IsADirectoryError` or :class:`FileExistsError`).
+    """
+    import stat
+    import tempfile
+
+    path = Path(path)
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        mode = None
+    if mode is not None and stat.S_ISDIR(mode):
+        raise IsADirectoryError(21, "is a folder, not a file", str(path))
+    if mode is not None and not stat.S_ISREG(mode):
+        raise FileExistsError(17, "is not a regular file (a device, FIFO or socket)", str(path))
+    folder = path.parent
+    folder.mkdir(parents=True, exist_ok=True)
+    fd_, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".part")
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd_, 0o666 & ~umask)
+        with os.fdopen(fd_, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
     return path
+
+
+def save(ac: Aircraft, name: str, path: str | os.PathLike) -> Path:
+    """Write one recording to an ``.rrd`` file (atomically, :func:`write_file`) and return its path.
+
+    An existing regular file at ``path`` is replaced; the command line asks
+    for ``--force`` before it calls this.
+    """
+    return write_file(path, recording_bytes(recording(ac, name)))
 
 
 def save_all(ac: Aircraft, outdir: str | os.PathLike, names=NAMES) -> list[Path]:

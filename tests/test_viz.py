@@ -259,6 +259,40 @@ def test_show_names_a_missing_rrd_file_before_loading_the_viewer(tmp_path):
 
 
 @pytest.mark.slow
-def test_show_plays_an_rrd_file(ac, rrd_dir):
-    """Loading the inline viewer widget takes seconds (it reads rerun's 25 MB viewer)."""
-    viz.show(rrd_dir / "roll.rrd")  # the widget, outside a notebook, is only built and displayed as text
+def test_show_plays_an_rrd_file(ac, rrd_dir, monkeypatch, tmp_path):
+    """The viewer widget is sent the file's recording: what it receives, read back with rerun's own
+    reader, holds the airplane's attitude as the file does.  (Loading the inline widget takes
+    seconds: it reads rerun's 25 MB viewer.)"""
+    import time
+
+    if "rerun_notebook" not in sys.modules:  # as viz.show would set it: the viewer inlined, offline
+        monkeypatch.setenv("RERUN_NOTEBOOK_ASSET", "inline")
+    import rerun_notebook
+
+    sent: list[bytes] = []
+    monkeypatch.setattr(rerun_notebook.Viewer, "send_rrd", lambda self, data: sent.append(bytes(data)))
+    viz.show(rrd_dir / "roll.rrd")  # outside a notebook the widget is only built and displayed as text
+    t_file, q_file = read_entity(rrd_dir / "roll.rrd", viz.AIRCRAFT_ENTITY, "Transform3D:quaternion")
+
+    def received():
+        """Every message sent so far, each an RRD stream of its own, read back and merged."""
+        times, quats = [], []
+        for i, blob in enumerate(list(sent)):
+            part = tmp_path / f"sent-{i}.rrd"
+            part.write_bytes(blob)
+            try:
+                t, q = read_entity(part, viz.AIRCRAFT_ENTITY, "Transform3D:quaternion")
+            except (RuntimeError, ValueError):  # a message without the recording's store (the blueprint's)
+                continue
+            times += list(t)
+            quats += list(q)
+        order = np.argsort(times, kind="stable")
+        return np.asarray(times)[order], np.asarray(quats)[order]
+
+    for _ in range(100):  # the stream is flushed to the widget from a background thread
+        time.sleep(0.1)
+        if len(received()[0]) >= len(t_file):
+            break
+    t_sent, q_sent = received()
+    np.testing.assert_array_equal(t_sent, t_file)
+    np.testing.assert_allclose(q_sent, q_file, rtol=0, atol=0)
