@@ -172,9 +172,19 @@ def test_positive_pitch_and_throttle_gains_damp(b747):
 def test_the_added_roots_are_named_for_what_they_are(b747):
     found = au.closed_loop_modes(au.yaw_damper(b747, 0.65, 3.0, 0.1), b747)
     assert list(found) == ["dutch-roll", "roll", "spiral", "washout", "actuator"]
-    # the actuator root stays near -1/tau, the washout root near -1/tau_w at a modest gain
-    assert found["actuator"].eigenvalue.real == pytest.approx(-10.0, rel=0.1)
-    assert found["washout"].eigenvalue.real == pytest.approx(-1 / 3.0, rel=0.6)
+    # Each added root is the one that leaves -1/tau as the gain grows from zero: followed along the
+    # root locus (nearest neighbour, small steps), the branches that start at the washout's -1/3 and
+    # the actuator's -10 end where the namer puts "washout" and "actuator".
+    import control
+
+    gains = np.linspace(1e-4, 0.65, 400)
+    tracked = {"washout": -1 / 3.0, "actuator": -10.0}
+    for K in gains:
+        poles = control.poles(au.yaw_damper(b747, K, 3.0, 0.1))
+        tracked = {k: poles[np.argmin(np.abs(poles - z))] for k, z in tracked.items()}
+    for name, z in tracked.items():
+        assert found[name].eigenvalue == pytest.approx(z, abs=1e-9)
+    assert found["washout"].eigenvalue.real != pytest.approx(-1 / 3.0, rel=0.2)  # the gain moved it
     assert set(au.closed_loop_modes(au.yaw_damper(b747, 0.65, 0.0, 0.0), b747)) == {"dutch-roll", "roll", "spiral"}
     lon = au.closed_loop_modes(au.autothrottle(b747, 0.3, 3.5), b747)
     assert list(lon) == ["short-period", "phugoid", "engine"]

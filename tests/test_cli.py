@@ -64,10 +64,21 @@ def test_modes_json_contract(capsys, b747):
 
 
 def test_modes_table(capsys):
+    """The table's longitudinal rows against the roots of the hand-typed equations on Roskam's English
+    data (tests/reference.py): the pair with the larger frequency is the short period, and the
+    printed eigenvalue, wn and zeta are the reference's to the digits shown."""
+    from reference import longitudinal_roots
+
     status, out, _ = run(capsys, "modes", "b747-200-cruise")
     assert status == 0
-    for name in ("short-period", "phugoid", "dutch-roll", "roll", "spiral"):
-        assert name in out
+    roots = sorted((z for z in longitudinal_roots() if z.imag > 0), key=abs, reverse=True)
+    for name, z in zip(("short-period", "phugoid"), roots):
+        row = next(line for line in out.splitlines() if line.startswith(name)).split()
+        assert row[1:4] == [f"{z.real:.5f}", "±", f"{z.imag:.5f}i"], row
+        wn, zeta = abs(z), -z.real / abs(z)
+        assert row[4:6] == [format(wn, ".4g"), format(zeta, ".4g")], row
+    for name in ("dutch-roll", "roll", "spiral"):
+        assert any(line.startswith(name) for line in out.splitlines())
 
 
 def test_a_split_pair_shows_both_roots_in_the_table_as_in_the_json(capsys, tmp_path):

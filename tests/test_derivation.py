@@ -295,17 +295,27 @@ def test_finite_difference_jacobian_of_the_nonlinear_equations(gamma_deg, b747, 
 
 # ------------------------------------------------ printed vs derived -----
 def test_every_printed_equation_is_compared(comps):
-    sections = [k.split(".")[0] for k in comps]
-    counts = {s: sections.count(s) for s in dict.fromkeys(sections)}
-    assert counts == {
-        "nonlinear": 9,
-        "small_angle": 6,
-        "linear": 9,
-        "wings_level": 9,
-        "substitution": 3,
-        "longitudinal": 4,
-        "lateral": 5,
-    }
+    """Every equation of each step that Appendix C prints has its printed form compared with the
+    derived one: the nine rates of the nonlinear set, the nine Newton-Euler equations (three forces,
+    three moments, three kinematic rates) of the linearised and the wings-level sets and of the final
+    longitudinal and lateral sets together, the wind-axes substitutions and the small-angle rules."""
+    d = dv.derive()
+    newton_euler = {"X", "Y", "Z", "L", "M", "N", "p", "q", "r"}
+    names = {}
+    for key in comps:
+        section, name = key.split(".")
+        names.setdefault(section, set()).add(name)
+    rates = {k for k in d.perturbed.equations if k.endswith("dot")}
+    assert names["nonlinear"] == {k.lower() for k in rates}
+    assert names["linear"] == names["wings_level"] == newton_euler
+    assert names["longitudinal"] | names["lateral"] == newton_euler
+    assert not names["longitudinal"] & names["lateral"]
+    assert names["substitution"] <= set(d.wind_axes) and len(names["substitution"]) == 3
+    assert names["small_angle"] == {"sin", "cos", "tg", "sin_approx", "cos_approx", "tg_approx"}
+    steps = {"nonlinear", "small_angle", "linear", "wings_level", "substitution", "longitudinal", "lateral"}
+    assert set(names) == steps
+    for c in comps.values():  # each compared with a derived equation of its own, not with itself
+        assert isinstance(c.derived, sp.Eq) and c.derived is not c.printed
 
 
 def test_the_disagreements_are_exactly_the_errata(comps):

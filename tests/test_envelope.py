@@ -52,10 +52,21 @@ def test_level_map_reaches_the_far_cases():
     assert lm.worst[1, 0] == hq.FAILS and lm.worst[0, 0] in (1, 2)
 
 
-def test_the_conditions_and_their_categories():
-    assert [c.category for c in ev.CONDITIONS.values()] == ["C", "B", "B"]
-    for name in ev.CONDITIONS:
-        fd.load(name)
+def test_each_map_rates_its_condition_in_its_category():
+    """A condition's map at the data's own loading gives, mode by mode, the worst level that
+    `flightdyn.handling.assess` gives with the condition's category (the approach terminal, C; the
+    cruises B), and a data set that is not a condition needs its category named."""
+    from flightdyn import handling as hq
+
+    for name, cond in ev.CONDITIONS.items():
+        ac = fd.load(name)
+        assert cond.category == ("C" if "approach" in ac.name else "B")
+        lm = ev.level_map(name, [ac.cg], [ac.m])
+        worst = {}
+        for a in hq.assess(ac, cond.category):
+            if a.level != hq.UNRATED:
+                worst[a.mode] = max(worst.get(a.mode, 0), a.level)
+        assert {k: int(v[0, 0]) for k, v in lm.levels.items()} == worst
     with pytest.raises(ValueError, match="give the category"):
         ev.level_map("b747-200-cruise-as-printed", [0.25], [3e5])
 
