@@ -35,6 +35,10 @@ __all__ = [
     "style",
     "number",
     "numbers",
+    "bound",
+    "below",
+    "rounded",
+    "GLUE_DIGITS",
     "figure",
     "table",
     "fmt",
@@ -100,21 +104,67 @@ def style() -> None:
         pass
 
 
+#: Significant figures a glued number is stored with: more than any format of the prose prints,
+#: few enough that rounding noise of 1e-12 (another CPU, BLAS kernel or patch release) leaves the
+#: stored text unchanged unless the value sits on a rounding boundary.
+GLUE_DIGITS = 8
+
+
+def rounded(value, digits: int = GLUE_DIGITS) -> float:
+    """``value`` as a float rounded to ``digits`` significant figures (what :func:`number` stores).
+
+    >>> rounded(1.5231752845442836), rounded(205.13039999999998), rounded(-3)
+    (1.5231753, 205.1304, -3.0)
+    """
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"a glued number must be finite, not {value!r}")
+    return float(f"{x:.{digits}g}")
+
+
 def number(name: str, value) -> None:
     """Glue one number for the prose: ``{glue:text}`name:.3f```.
 
-    The value is stored as a plain float, so that its text in the notebook is
-    a number and the format is chosen where it is used.
+    The value is stored as a float rounded to :data:`GLUE_DIGITS` significant
+    figures, so that its text in the notebook is a number, the format is chosen
+    where it is used, and the stored output does not depend on the last digits
+    of the machine's arithmetic.  A residual that is rounding noise (a
+    difference of 1e-15) is not a number to glue: use :func:`bound`.
     """
     from myst_nb import glue
 
-    glue(name, float(value), display=False)
+    glue(name, rounded(value), display=False)
 
 
 def numbers(**values) -> None:
     """Glue several numbers: ``numbers(sp_wn=1.24, ...)`` glues ``sp-wn`` (underscores become dashes)."""
     for key, value in values.items():
         number(key.replace("_", "-"), value)
+
+
+def bound(name: str, value, limit: float) -> None:
+    """Glue ``limit`` as the bound that ``value`` (a residual, an error) is checked to stay below.
+
+    Rounding noise differs from machine to machine in every digit, so the prose
+    states the bound (``agree to better than {glue:text}`name:.0e```), and the
+    notebook fails here if the residual ever exceeds it.
+    """
+    x = float(value)
+    if not (math.isfinite(x) and abs(x) < limit):
+        raise AssertionError(f"{name}: {value!r} is not below the stated bound {limit:g}")
+    number(name, limit)
+
+
+def below(value, limit: float) -> str:
+    """Table text for a residual checked to stay below ``limit``: ``"< 1e-10"``.
+
+    >>> below(4.3e-12, 1e-10)
+    '< 1e-10'
+    """
+    x = float(value)
+    if not (math.isfinite(x) and abs(x) < limit):
+        raise AssertionError(f"{value!r} is not below the stated bound {limit:g}")
+    return f"< {limit:.0e}"
 
 
 def figure(name: str, fig) -> None:

@@ -146,3 +146,57 @@ def test_the_source_is_called_the_thesis():
     places += [*ROOT.glob("flightdyn/data/*.toml"), ROOT / "README.md"]
     found = [p.name for p in places if re.search(r"\bseed\b", p.read_text(encoding="utf-8"), re.I)]
     assert not found, found
+
+
+# ---------------------------------------------------------------------------
+# What is stored is what a reader is told: no output depends on the last digits
+# of the machine's arithmetic (another CPU, BLAS kernel or patch release).
+# ---------------------------------------------------------------------------
+#: A decimal number as it appears in an output's text (not inside a word or an identifier).
+DECIMAL = re.compile(r"(?<![\w.])[-+]?(\d*)\.(\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+GLUE_DIGITS = 8
+
+
+def significant_digits(digits_before: str, digits_after: str) -> int:
+    """Significant figures of a decimal written as ``before.after`` (leading zeros do not count)."""
+    return len((digits_before + digits_after).lstrip("0")) or 1
+
+
+def too_precise(text: str) -> list[str]:
+    """The decimals in ``text`` with more significant figures than :data:`GLUE_DIGITS`."""
+    return [m.group(0) for m in DECIMAL.finditer(text) if significant_digits(m.group(1), m.group(2)) > GLUE_DIGITS]
+
+
+def test_the_precision_check_sees_a_raw_float():
+    assert too_precise("(0.6496688141911765, 0.29999999999742283)") == ["0.6496688141911765", "0.29999999999742283"]
+    assert too_precise("array([-0.58108+1.09684j])  1.5231753  13,888.19  fig-1.2.3") == []
+    assert too_precise('"thrust": 330278.2883673935') == ["330278.2883673935"]
+    assert too_precise("1.779601933998755e-16") == ["1.779601933998755e-16"]
+
+
+def output_texts(output: dict) -> list[tuple[str, str]]:
+    """(mime type, text) of every textual part of a stored output."""
+    if output["output_type"] == "stream":
+        return [("stream", "".join(output["text"]))]
+    return [
+        (mime, "".join(v) if isinstance(v, list) else str(v))
+        for mime, v in output.get("data", {}).items()
+        if not mime.startswith("image/")
+    ]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_no_stored_output_holds_a_float_at_full_precision(path):
+    """Glued numbers are stored rounded (``book.number``), residuals as bounds (``book.bound``), and
+    a visible cell never ends in a raw float: every decimal in a stored output has at most
+    GLUE_DIGITS significant figures, so that nbval, strict, compares what the book prints."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    found = []
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] != "code":
+            continue
+        for output in cell.get("outputs", []):
+            for mime, text in output_texts(output):
+                if bad := too_precise(text):
+                    found.append(f"cell {i} ({mime}): {', '.join(bad[:3])}")
+    assert not found, f"{path.name}: outputs at full precision:\n  " + "\n  ".join(found)
