@@ -91,7 +91,8 @@ class TrimLimitError(ValueError):
 
 
 class TrimWarning(UserWarning):
-    """A trim outside the data's validity: a speed whose Mach number is far from the data's."""
+    """A trim outside the data's validity: one speed whose Mach number is far from the data's
+    (:data:`MACH_VALIDITY`).  Curves over an array of speeds do not warn: their range is chosen."""
 
 
 #: Bounds that hold for every airplane, applied whether or not the data have a ``[limits]`` section:
@@ -447,6 +448,12 @@ def trim(
     ValueError
         For a speed that is not a positive number, or an unknown surface.
 
+    Warns
+    -----
+    TrimWarning
+        For a single speed whose Mach number differs from the data's by more
+        than :data:`MACH_VALIDITY`.
+
     Notes
     -----
     This is the steady state that :func:`flightdyn.nonlinear.trim` finds by
@@ -504,8 +511,8 @@ def trim(
             )
     mach = ac.mach * V / ac.V
     far = np.abs(mach - ac.mach) > MACH_VALIDITY
-    if np.any(far):
-        worst = float(np.ravel(mach)[int(np.argmax(np.ravel(np.abs(mach - ac.mach))))])
+    if np.ndim(V) == 0 and far:  # one trim: say so; a curve over speeds is the reader's choice of range
+        worst = float(mach)
         warnings.warn(
             f"{ac.name}: trim at Mach {worst:.2f}, far from the data's Mach {ac.mach:.3g} (more than "
             f"{MACH_VALIDITY:g} away): the derivatives hold near one Mach number, so this trim is an "
