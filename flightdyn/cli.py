@@ -293,6 +293,8 @@ def _animate(ac, args):
         targets = [(args.mode, out)]
     for _, path in targets:  # every target checked before the first is written
         _check_output(path, args.force, data_file)
+    if args.all:
+        out.mkdir(parents=True, exist_ok=True)
     written = []
     for name, path in targets:
         try:

@@ -197,13 +197,23 @@ def viewer_page(browser, server):
     context.close()
 
 
-def _play(page, index: int):
-    """Click the box's button (unless its viewer runs already) and wait for the viewer's canvas."""
+def _play(page, index: int, canvas: bool = True):
+    """Click the box's button (unless its viewer runs already) and wait for the viewer's canvas, or
+    (``canvas=False``) only until the viewer was started in the box: its still picture hidden."""
     box = page.locator(".flightdyn-rerun").nth(index)
     box.scroll_into_view_if_needed()
     if not box.get_attribute("data-mounted"):
         box.locator("button").click()
-    box.locator(".flightdyn-rerun-view canvas").first.wait_for(timeout=60_000)
+    if canvas:
+        box.locator(".flightdyn-rerun-view canvas").first.wait_for(timeout=60_000)
+    else:
+        page.wait_for_function(
+            "(i) => { const b = document.querySelectorAll('.flightdyn-rerun')[i];"
+            " const s = b.querySelector('figure, .flightdyn-rerun-still');"
+            " return b.dataset.mounted && (!s || s.style.display === 'none'); }",
+            arg=index,
+            timeout=60_000,
+        )
     return box
 
 
@@ -221,7 +231,7 @@ def test_opening_a_second_viewer_closes_the_first(viewer_page):
     _play(page, 0)
     state = page.evaluate(BOXES_JS)
     assert state[0]["canvas"] and state[0]["view"] and not state[0]["still"], state[0]
-    _play(page, 1)
+    _play(page, 1, canvas=False)  # started: whether its own view has drawn yet is not the question
     page.wait_for_timeout(1000)
     state = page.evaluate(BOXES_JS)
     running = [b["name"] for b in state if b["view"] or b["canvas"] or b["mounted"]]

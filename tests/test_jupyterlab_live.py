@@ -36,7 +36,13 @@ def _blocked_request_errors(msg) -> bool:
     )
 
 
-CELL = 'import flightdyn as fd\nfrom flightdyn import viz\nviz.show(viz.recording(fd.load(), "roll"))'
+# A small viewer: the software renderer's time grows with the pixels it draws.
+# The cell also prints the asset setting viz.show left: "inline" (the viewer is in the notebook).
+CELL = (
+    "import flightdyn as fd\nfrom flightdyn import viz\n"
+    'viz.show(viz.recording(fd.load(), "roll"), width=560, height=360)\n'
+    "import rerun_notebook\nprint('asset:', rerun_notebook.ASSET_ENV)"
+)
 
 
 def _free_port() -> int:
@@ -100,7 +106,7 @@ def lab(tmp_path_factory):
 def test_live_viewer_draws_in_jupyterlab_offline(browser, lab, tmp_path):
     shots = tmp_path
 
-    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    context = browser.new_context(viewport={"width": 1000, "height": 800})
     blocked: list[str] = []
     console: list[dict] = []
 
@@ -143,20 +149,13 @@ def test_live_viewer_draws_in_jupyterlab_offline(browser, lab, tmp_path):
         wait_until_drawn(
             page, page.locator(".jp-OutputArea-output").last, timeout=120, what="the live viewer", interval=3.0
         )
+        assert "asset: inline" in page.locator(".jp-OutputArea").first.inner_text()
         assert set(blocked) <= {UPDATE_CHECK}, blocked
         errors = [m for m in console if m["type"] == "error" and not _blocked_request_errors(m)]
         assert not errors, errors[:3]
     finally:
         context.close()
 
-
-SHOW_SCRIPT = """
-import sys, flightdyn.viz as viz
-viz.show("roll")
-import rerun_notebook
-assert rerun_notebook.ASSET_ENV == "inline", rerun_notebook.ASSET_ENV
-print("inline ok")
-"""
 
 SHOW_REFUSES = """
 import os
@@ -170,10 +169,9 @@ except RuntimeError as exc:
 """
 
 
-def test_show_uses_the_inlined_viewer():
-    """viz.show inlines the viewer (no internet) and refuses when rerun_notebook was set up otherwise."""
+def test_show_refuses_a_viewer_from_the_internet():
+    """viz.show refuses when rerun_notebook was set up to fetch its viewer (that it inlines the viewer
+    otherwise is shown by the live test above: the cell prints the asset setting, "inline")."""
     env = {k: v for k, v in os.environ.items() if k != "RERUN_NOTEBOOK_ASSET"}
-    run = subprocess.run([sys.executable, "-c", SHOW_SCRIPT], capture_output=True, text=True, env=env, timeout=300)
-    assert "inline ok" in run.stdout, run.stderr
     run = subprocess.run([sys.executable, "-c", SHOW_REFUSES], capture_output=True, text=True, env=env, timeout=300)
     assert "refused:" in run.stdout, run.stderr

@@ -134,15 +134,25 @@ def test_a_folder_without_permission_is_one_line(capsys, tmp_path):
     assert status == 2 and "permission denied" in error_line(err)
 
 
-def test_a_comparison_of_bundled_conditions_is_not_written_for_another_airplane(capsys, tmp_path):
+def test_a_comparison_of_bundled_conditions_is_not_written_for_another_airplane(capsys, tmp_path, monkeypatch):
+    from flightdyn import recordings, viz
+
     mine = data_file(tmp_path, Cnr="-0.30")
     out = tmp_path / "r.rrd"
     status, _, err = run(capsys, "animate", mine, "--mode", "dutch-roll-envelope", "-o", out)
     assert status == 2 and "bundled" in error_line(err) and not out.exists()
+    # --all: what is written and what is skipped (the recordings themselves are test_viz's subject)
+    written = []
+    monkeypatch.setattr(viz, "save", lambda ac, name, path: (written.append(name), path.write_bytes(b"rrd"))[1])
     status, doc, _ = run(capsys, "animate", mine, "--all", "-o", tmp_path / "all", "--json")
     doc = json.loads(doc)
-    assert status == 0 and [s["recording"] for s in doc["skipped"]] == ["dutch-roll-envelope"]
-    assert "dutch-roll-envelope" not in {w["recording"] for w in doc["recordings"]}
+    uses_bundled = [n for n, r in recordings.RECORDINGS.items() if r.data_sets]
+    assert uses_bundled == ["dutch-roll-envelope"]
+    assert status == 0 and [s["recording"] for s in doc["skipped"]] == uses_bundled
+    assert written == [n for n in recordings.NAMES if n not in uses_bundled]
+    written.clear()  # the bundled airplane gets every recording
+    status, doc, _ = run(capsys, "animate", "b747-200-cruise", "--all", "-o", tmp_path / "b747", "--json")
+    assert status == 0 and written == list(recordings.NAMES) and "skipped" not in json.loads(doc)
 
 
 @pytest.mark.slow

@@ -25,13 +25,14 @@ did not.  Then it prepares the page for paper:
 * links inside the book become links inside the PDF, links to the local
   server's other pages become plain text.
 
-The page is printed twice: in the first PDF, the named destinations that
-Chromium writes for the contents' links give each part's, chapter's and
-section's page, which the contents then show; the second print checks that
-they still hold.  pypdf then adds the outline (bookmarks) from the same
-entries.  Text that still looks like TeX outside code is reported as a
-warning (``tests/test_pdf.py`` fails on it).  The script prints the time it
-took and the number of pages, and writes the same figures, the TeX warnings
+The book is printed once: in that PDF, the named destinations that Chromium
+writes for the contents' links give each part's, chapter's and section's page;
+the contents then show them and only the first pages are printed again, to
+replace the contents' pages (the pages after them must come out unchanged).
+pypdf then adds the outline (bookmarks) from the same entries.  Text that
+still looks like TeX outside code is reported as a warning
+(``tests/test_pdf.py`` fails on it).  The script prints the time it took and
+the number of pages, and writes the same figures, the TeX warnings
 and anything too wide to ``OUT.json`` beside the PDF.
 """
 
@@ -543,30 +544,79 @@ def _wait_for_content(page) -> dict:
     return {"formulas": math["typeset"], "images": images["count"], "interactive": interactive.count()}
 
 
-def _print_with_page_numbers(page, toc: list[dict], title: str, steps: dict, t0: float) -> tuple[bytes, list[int]]:
-    """Print until the contents show the pages their links lead to.
+def _page_texts(pdf: bytes, count: int) -> list[str]:
+    """The text of the first ``count`` pages of a PDF."""
+    import io
+    import logging
 
-    The first print (untagged, which is faster and lays out the same) has placeholders as wide as
-    the numbers; the second, tagged, normally confirms the numbers taken from the first.
+    from pypdf import PdfReader
+
+    logging.getLogger("pypdf").setLevel(logging.ERROR)
+    reader = PdfReader(io.BytesIO(pdf))
+    return [reader.pages[i].extract_text() for i in range(min(count, len(reader.pages)))]
+
+
+def _splice_front(pdf: bytes, front: bytes, changed: list[int]) -> bytes:
+    """``pdf`` with the content of the pages ``changed`` (0-based) taken from ``front``.
+
+    Both are prints of one layout that differ only in the contents' page numbers, so each page keeps
+    its annotations (the contents' links, at the same places) and takes the other's text and fonts.
     """
-    pages = None
-    for attempt in range(1, 4):
-        pdf = page.pdf(**_pdf_options(title, tagged=attempt > 1))
-        steps[f"print {attempt}"] = time.monotonic() - t0
-        where = _destination_pages(pdf)
-        found = [where.get(e["id"]) for e in toc]
-        missing = [e["title"] for e, p in zip(toc, found) if p is None]
-        if missing:
-            raise SystemExit(f"make_pdf: the contents' links found no page for {missing}")
-        if found == pages:
-            return pdf, pages
-        pages = found
-        page.evaluate(
-            "(pages) => document.querySelectorAll('.flightdyn-print-toc li').forEach((li, i) => "
-            "{ li.querySelector('.toc-page').textContent = String(pages[i]); })",
-            pages,
-        )
-    raise SystemExit("make_pdf: the page numbers of the contents did not settle in three prints")
+    import io
+
+    from pypdf import PdfReader, PdfWriter
+    from pypdf.generic import NameObject
+
+    writer = PdfWriter(clone_from=PdfReader(io.BytesIO(pdf)))
+    source = PdfReader(io.BytesIO(front))
+    for i in changed:
+        page, new = writer.pages[i], source.pages[i]
+        for key in ("/Contents", "/Resources"):
+            page[NameObject(key)] = new.raw_get(key).clone(writer)
+    out = io.BytesIO()
+    writer.write(out)
+    return out.getvalue()
+
+
+def _print_with_page_numbers(page, toc: list[dict], title: str, steps: dict, t0: float) -> tuple[bytes, list[int]]:
+    """Print once, then give the contents the pages their links lead to.
+
+    The contents are laid out with placeholders as wide as the numbers.  The one print of the whole
+    book gives, in the named destinations Chromium writes for the contents' links, each part's,
+    chapter's and section's page; the numbers are written into the page and only the first pages
+    are printed again (``page_ranges``).  The pages whose text changed, the contents, replace their
+    placeholders' versions; the first page after them must be unchanged (the layout held), else the
+    whole book is printed a second time.
+    """
+    pdf = page.pdf(**_pdf_options(title, tagged=False))
+    steps["print"] = time.monotonic() - t0
+    where = _destination_pages(pdf)
+    pages = [where.get(e["id"]) for e in toc]
+    missing = [e["title"] for e, p in zip(toc, pages) if p is None]
+    if missing:
+        raise SystemExit(f"make_pdf: the contents' links found no page for {missing}")
+    page.evaluate(
+        "(pages) => document.querySelectorAll('.flightdyn-print-toc li').forEach((li, i) => "
+        "{ li.querySelector('.toc-page').textContent = String(pages[i]); })",
+        pages,
+    )
+    # the contents start on page 2; at most so many pages of them, plus one that must not change
+    height = page.evaluate("() => document.querySelector('.flightdyn-print-toc').getBoundingClientRect().height")
+    page_px = (297 - MARGIN_MM["top"] - MARGIN_MM["bottom"]) / 25.4 * 96
+    last = min(2 + int(height // page_px) + 2, min(p for p in pages) - 1)
+    front = page.pdf(**_pdf_options(title, tagged=False), page_ranges=f"1-{last}")
+    steps["contents"] = time.monotonic() - t0
+    before, after = _page_texts(pdf, last), _page_texts(front, last)
+    changed = [i for i, (a, b) in enumerate(zip(before, after)) if a != b]
+    if changed and changed[-1] < last - 1 and len(after) == last:
+        return _splice_front(pdf, front, changed), pages
+    # the contents ran past the pages printed again (or moved the layout): print the whole book again
+    pdf = page.pdf(**_pdf_options(title, tagged=False))
+    steps["print again"] = time.monotonic() - t0
+    again = _destination_pages(pdf)
+    if [again.get(e["id"]) for e in toc] != pages:
+        raise SystemExit("make_pdf: the contents' page numbers moved the pages they number")
+    return pdf, pages
 
 
 def _page_count(pdf: bytes) -> int:
