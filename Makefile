@@ -45,17 +45,17 @@ unit: $(STAMP)
 # Everything: lint, unit tests and doctests, every chapter re-executed in a fresh kernel and
 # compared output by output (nbval, strict), and the browser tests of the built book and PDF.
 # Two cores: the book and its PDF are built (make pdf, log in _build/pdf.log) while the package's
-# tests and the chapters run on two pytest workers (a test file, so a notebook, stays on one worker);
-# then the browser tests of what was built, on two workers.  The same tests as one plain
-# `pytest tests flightdyn book --doctest-modules --nbval ...` after `make pdf`.
+# tests, the chapters and the live JupyterLab test run on two pytest workers (a test file, so a
+# notebook, stays on one worker); then the browser tests of what was built, on two workers.  The
+# same tests as one plain `pytest tests flightdyn book --doctest-modules --nbval ...` after `make pdf`.
 XDIST := -n 2 --dist loadfile
 test: lint
 	@mkdir -p _build
 	@$(MAKE) --no-print-directory pdf > _build/pdf.log 2>&1 & book=$$!; \
-	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m "not browser" $(XDIST); status=$$?; \
+	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m "not built" $(XDIST); status=$$?; \
 	if ! wait $$book; then tail -n 40 _build/pdf.log; echo "make test: make pdf failed (_build/pdf.log)"; exit 1; fi; \
 	grep -h "^make_pdf: " _build/pdf.log; exit $$status
-	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m browser $(XDIST)
+	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m built $(XDIST)
 
 # Re-execute the notebooks in place (after changing the package or a chapter).
 notebooks: $(STAMP)

@@ -122,24 +122,31 @@ def rounded(value, digits: int = GLUE_DIGITS) -> float:
     return float(f"{x:.{digits}g}")
 
 
-def number(name: str, value) -> None:
+def number(name: str, value, digits: int = GLUE_DIGITS, decimals: int | None = None) -> None:
     """Glue one number for the prose: ``{glue:text}`name:.3f```.
 
-    The value is stored as a float rounded to :data:`GLUE_DIGITS` significant
-    figures, so that its text in the notebook is a number, the format is chosen
-    where it is used, and the stored output does not depend on the last digits
-    of the machine's arithmetic.  A residual that is rounding noise (a
-    difference of 1e-15) is not a number to glue: use :func:`bound`.
+    The value is stored as a float rounded to ``digits`` significant figures
+    (:data:`GLUE_DIGITS`), so that its text in the notebook is a number, the
+    format is chosen where it is used, and the stored output does not depend on
+    the last digits of the machine's arithmetic.  A value that carries the
+    noise of an integration or a fit (relative 1e-9 or more) is glued with
+    fewer digits (``digits=4``), still more than the prose prints.  A residual
+    that is rounding noise (a difference of 1e-15) is not a number to glue:
+    use :func:`bound`.  A difference that may be zero (a change of 0 %
+    computed as 1e-10 %) is rounded to ``decimals`` places instead.
     """
     from myst_nb import glue
 
-    glue(name, rounded(value), display=False)
+    x = rounded(value, digits)
+    if decimals is not None:
+        x = round(x, decimals) + 0.0  # + 0.0: no "-0.0"
+    glue(name, x, display=False)
 
 
-def numbers(**values) -> None:
+def numbers(digits: int = GLUE_DIGITS, **values) -> None:
     """Glue several numbers: ``numbers(sp_wn=1.24, ...)`` glues ``sp-wn`` (underscores become dashes)."""
     for key, value in values.items():
-        number(key.replace("_", "-"), value)
+        number(key.replace("_", "-"), value, digits)
 
 
 def bound(name: str, value, limit: float) -> None:

@@ -1,7 +1,8 @@
 """Shared pytest fixtures, and the markers: unit, slow, notebook, browser.
 
 Every test carries one marker, so that a group runs alone (``pytest -m unit``):
-``browser`` for the tests that drive Chromium (the built book, JupyterLab),
+``browser`` for the tests that drive Chromium (the built book, JupyterLab; those of
+what ``make pdf`` builds are also ``built``, which ``make test`` runs once the build is done),
 ``notebook`` for the chapters that nbval re-executes, ``slow`` for the few
 package tests that take seconds each (marked so in their file: the inline
 viewer widget, rerun's own CLI, fresh Python processes), ``unit`` for the rest
@@ -55,6 +56,8 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.notebook)
         elif path.name in BROWSER_FILES:
             item.add_marker(pytest.mark.browser)
+            if path.name != "test_jupyterlab_live.py":  # JupyterLab needs no build
+                item.add_marker(pytest.mark.built)
         elif item.get_closest_marker("slow") is None:
             item.add_marker(pytest.mark.unit)
 
