@@ -128,12 +128,12 @@ def test_live_viewer_draws_in_jupyterlab_offline(browser, lab, tmp_path):
         # the kernel is connected and idle before the cell is run
         page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=180_000)
         prompt = page.locator(".jp-Notebook .jp-Cell .jp-InputPrompt").first
-        for _attempt in range(3):
+        for _attempt in range(12):  # a key press that comes too early is lost: look soon, press again
             editor.click()
             page.keyboard.press("Shift+Enter")
             try:
                 page.wait_for_function(
-                    "(el) => /\\[(\\*|\\d+)\\]/.test(el.textContent)", arg=prompt.element_handle(), timeout=30_000
+                    "(el) => /\\[(\\*|\\d+)\\]/.test(el.textContent)", arg=prompt.element_handle(), timeout=4_000
                 )
                 break
             except Exception:  # the key press came too early: try again
@@ -147,7 +147,11 @@ def test_live_viewer_draws_in_jupyterlab_offline(browser, lab, tmp_path):
             page.screenshot(path=str(shots / "no-viewer.png"))
             raise
         wait_until_drawn(
-            page, page.locator(".jp-OutputArea-output").last, timeout=120, what="the live viewer", interval=3.0
+            page,
+            page.locator(".jp-OutputArea-output:has(canvas)").first,
+            timeout=120,
+            what="the live viewer",
+            interval=3.0,
         )
         assert "asset: inline" in page.locator(".jp-OutputArea").first.inner_text()
         assert set(blocked) <= {UPDATE_CHECK}, blocked
