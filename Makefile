@@ -44,18 +44,22 @@ unit: $(STAMP)
 
 # Everything: lint, unit tests and doctests, every chapter re-executed in a fresh kernel and
 # compared output by output (nbval, strict), and the browser tests of the built book and PDF.
-# Two cores: the book and its PDF are built (make pdf, log in _build/pdf.log) while the package's
-# tests, the chapters and the live JupyterLab test run on two pytest workers (a test file, so a
-# notebook, stays on one worker); then the browser tests of what was built, on two workers.  The
-# same tests as one plain `pytest tests flightdyn book --doctest-modules --nbval ...` after `make pdf`.
+# Two cores, two lanes at once: (1) the book and its PDF (make pdf), then the browser tests of what
+# was built, on two workers, their output in _build/test-built.log (printed at the end); (2) the
+# package's tests, the chapters and the live JupyterLab test on two workers (a test file, so a
+# notebook, stays on one worker).  The same tests as one plain
+# `pytest tests flightdyn book --doctest-modules --nbval ...` after `make pdf`.
 XDIST := -n 2 --dist loadfile
 test: lint
 	@mkdir -p _build
-	@$(MAKE) --no-print-directory pdf > _build/pdf.log 2>&1 & book=$$!; \
+	@( $(MAKE) --no-print-directory pdf > _build/pdf.log 2>&1 || { echo "make test: make pdf failed" >> _build/pdf.log; exit 3; }; \
+	  $(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m built $(XDIST) > _build/test-built.log 2>&1 ) & built=$$!; \
 	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m "not built" $(XDIST); status=$$?; \
-	if ! wait $$book; then tail -n 40 _build/pdf.log; echo "make test: make pdf failed (_build/pdf.log)"; exit 1; fi; \
-	grep -h "^make_pdf: " _build/pdf.log; exit $$status
-	$(PYTEST) tests flightdyn book --doctest-modules $(NBVAL) -m built $(XDIST)
+	wait $$built; built_status=$$?; \
+	if [ $$built_status -eq 3 ]; then tail -n 40 _build/pdf.log; exit 1; fi; \
+	grep -h "^make_pdf: " _build/pdf.log; \
+	echo "make test: the browser tests of the built book and PDF (_build/test-built.log):"; cat _build/test-built.log; \
+	[ $$status -eq 0 ] && [ $$built_status -eq 0 ]
 
 # Re-execute the notebooks in place (after changing the package or a chapter).
 notebooks: $(STAMP)

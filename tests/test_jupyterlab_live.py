@@ -128,19 +128,29 @@ def test_live_viewer_draws_in_jupyterlab_offline(browser, lab, tmp_path):
         # the kernel is connected and idle before the cell is run
         page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']", timeout=180_000)
         prompt = page.locator(".jp-Notebook .jp-Cell .jp-InputPrompt").first
-        for _attempt in range(12):  # a key press that comes too early is lost: look soon, press again
-            editor.click()
+        dialogs = []
+        for _attempt in range(5):  # a key press that comes too early is lost: look again, press again
+            dialog = page.locator(".jp-Dialog")
+            if dialog.count() and dialog.first.is_visible():  # e.g. a busy server's notice: note it, close it
+                dialogs.append(dialog.first.inner_text())
+                page.keyboard.press("Escape")
+                page.wait_for_timeout(500)
+                continue
+            try:
+                editor.click(timeout=15_000)
+            except Exception:  # covered (by a dialog, say): look again
+                continue
             page.keyboard.press("Shift+Enter")
             try:
                 page.wait_for_function(
-                    "(el) => /\\[(\\*|\\d+)\\]/.test(el.textContent)", arg=prompt.element_handle(), timeout=4_000
+                    "(el) => /\\[(\\*|\\d+)\\]/.test(el.textContent)", arg=prompt.element_handle(), timeout=20_000
                 )
                 break
             except Exception:  # the key press came too early: try again
                 continue
         else:
             page.screenshot(path=str(shots / "not-started.png"))
-            pytest.fail(f"the cell did not start running; screenshot in {shots}")
+            pytest.fail(f"the cell did not start running (dialogs: {dialogs}); screenshot in {shots}")
         try:
             page.wait_for_selector(".jp-OutputArea canvas", timeout=300_000)
         except Exception:
