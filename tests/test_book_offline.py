@@ -97,7 +97,16 @@ def visits(built_html, book_server, browser):
 
     context.route("**/*", route)
     page = context.new_page()
-    page.on("requestfailed", lambda req: note("failed", req.url) if is_local(req.url) else None)
+    # A request the next navigation cancels (a late font, net::ERR_ABORTED) did not fail; a missing
+    # file answers 404, which the response handler below records.
+    page.on(
+        "requestfailed",
+        lambda req: (
+            note("failed", f"{req.url} ({req.failure})")
+            if is_local(req.url) and "ERR_ABORTED" not in (req.failure or "")
+            else None
+        ),
+    )
     page.on("response", lambda resp: note("failed", f"{resp.url} ({resp.status})") if resp.status >= 400 else None)
     page.on("console", lambda m: note("errors", f"{m.type}: {m.text}") if m.type == "error" else None)
     page.on("pageerror", lambda e: note("errors", f"pageerror: {e}"))
@@ -112,6 +121,7 @@ def visits(built_html, book_server, browser):
                 "() => !document.querySelector('.math') || document.querySelector('mjx-container') !== null",
                 timeout=20000,
             )
+        page.evaluate("() => document.fonts.ready.then(() => true)")  # MathJax's fonts, before leaving
         page.wait_for_timeout(300)  # late errors of the page's scripts
     context.close()
     return found
