@@ -20,26 +20,19 @@ from importlib import resources
 
 import numpy as np
 import pytest
+from test_cli import one_error_line as error_line
+from test_cli import run as cli_run
 
 import flightdyn as fd
 from flightdyn import equilibrium as eq
 from flightdyn import handling as hq
-from flightdyn.cli import main
 
 BUNDLED = (resources.files("flightdyn") / "data" / "b747-200-cruise.toml").read_text()
 
 
 def run(capsys, *args):
-    status = main([str(a) for a in args])
-    out = capsys.readouterr()
-    return status, out.out, out.err
-
-
-def error_line(err: str) -> str:
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("flightdyn: error: "), err
-    assert "Traceback" not in err
-    return lines[0]
+    """test_cli.run with paths given as they are."""
+    return cli_run(capsys, *map(str, args))
 
 
 def data_file(tmp_path, name="mine.toml", limits=True, **values) -> os.PathLike:
