@@ -1,17 +1,11 @@
-"""Across the envelope: the three flight conditions, and flying-qualities levels over stacks of cases.
+"""Flight conditions, and MIL-F-8785C levels over grids of loadings.
 
-:data:`CONDITIONS` names the bundled data sets of Roskam's Airplane J with the
-MIL-F-8785C flight-phase category that applies to each (C for the approach,
-B for cruise).  :func:`level_map` sweeps one of them over a grid of
-centre-of-gravity positions and weights (:func:`flightdyn.equilibrium.loading`
-and :func:`flightdyn.sweep.sweep`) and rates every case with the level
-functions of :mod:`flightdyn.handling`, the same rules ``flightdyn handling``
-applies to one airplane.
+:data:`CONDITIONS` names bundled data sets with their flight-phase category; :func:`level_map`
+sweeps one over centre of gravity and mass and rates every case (``flightdyn.handling.levels``).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -21,7 +15,6 @@ import numpy as np
 from . import handling as hq
 from .aircraft import Aircraft
 from .equilibrium import loading
-from .modes import MODES
 from .sweep import SweepResult, batch_aircraft, sweep
 
 __all__ = [
@@ -37,7 +30,7 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Condition:
-    """One flight condition of the book: its data set, short label and flight-phase category."""
+    """A flight condition: data set name, short label, flight-phase category and its description."""
 
     name: str
     label: str
@@ -45,7 +38,8 @@ class Condition:
     phase: str
 
 
-#: The three flight conditions of Airplane J, in order of altitude.
+#: Three bundled data sets (approach, cruise, high cruise) as flight conditions, by data set name,
+#: in order of altitude.
 CONDITIONS: Mapping[str, Condition] = MappingProxyType(
     {
         c.name: c
@@ -56,45 +50,17 @@ CONDITIONS: Mapping[str, Condition] = MappingProxyType(
         )
     }
 )
-#: The modes a map rates, in the book's order (a coupled roll-spiral pair rates both roll and spiral).
-LEVEL_MODES = ("short-period", "phugoid", "dutch-roll", "roll", "spiral")
+#: The modes a map rates (:data:`flightdyn.handling.LEVEL_MODES`).
+LEVEL_MODES = hq.LEVEL_MODES
 #: The code of a mode a clause does not rate (:data:`flightdyn.handling.UNRATED`) in the integer maps.
 UNRATED_CODE = 0
 
 
-def _code(level) -> int:
-    return UNRATED_CODE if level == hq.UNRATED else int(level)
-
-
-def _nan_to_none(x: float):
-    return None if x is None or not math.isfinite(x) else float(x)
-
-
-def _phi_beta(res: SweepResult) -> np.ndarray:
-    """``wn_d^2 |phi/beta|_d`` of every case's Dutch roll (NaN where it is not an oscillation)."""
-    A = res.A["lateral"].reshape(-1, 4, 4)
-    lam = res["dutch-roll"].eigenvalue.reshape(-1)
-    vals, vecs = np.linalg.eig(A)
-    idx = np.argmin(np.abs(vals - lam[:, None]), axis=1)
-    v = vecs[np.arange(len(idx)), :, idx]
-    ratio = np.abs(v[:, 3]) / np.abs(v[:, 0])
-    out = np.abs(lam) ** 2 * ratio
-    osc = res["dutch-roll"].kind.reshape(-1) == "oscillatory"
-    return np.where(osc, out, np.nan).reshape(res.shape)
-
-
 def sweep_levels(res: SweepResult, nalpha, category: str, klass: str = "III") -> dict[str, np.ndarray]:
-    """The MIL-F-8785C level of each mode in every case of a sweep (integer arrays of the sweep's shape).
+    """The MIL-F-8785C level of each mode in every case of a sweep.
 
-    Each mode gets the worst level of its clauses, as ``flightdyn handling``
-    lists them (:func:`flightdyn.handling.assess_modes`): the short period its
-    damping and its frequency (CAP, and the floor on :math:`\\omega_n` in
-    Categories A and C); the phugoid its damping or time to double; the Dutch
-    roll :math:`\\zeta`, :math:`\\zeta\\omega_n` with the
-    :math:`\\phi/\\beta` rule and :math:`\\omega_n`; roll and spiral their
-    time constant and time to double (a coupled roll-spiral pair its
-    :math:`\\zeta\\omega_n`, for both).  Codes: 1-3 the level, 4 fails Level 3,
-    0 not rated (a Dutch roll split into two stable real roots).
+    Each case's modes (:meth:`~flightdyn.sweep.SweepResult.modes_at`) are rated by
+    :func:`flightdyn.handling.levels`.
 
     Parameters
     ----------
@@ -104,51 +70,20 @@ def sweep_levels(res: SweepResult, nalpha, category: str, klass: str = "III") ->
     category : {"A", "B", "C"}
     klass : {"I", "II-L", "II-C", "III", "IV"}
         The airplane's class (:func:`flightdyn.handling.aircraft_class`); Class III by default.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``LEVEL_MODES`` -> integer levels of the sweep's shape: 1-3 the level, 4 fails Level 3,
+        :data:`UNRATED_CODE` not rated.
     """
     klass = hq.aircraft_class(klass)
-    shape = res.shape
-    n = int(np.prod(shape, dtype=int))
-    nal = np.broadcast_to(np.asarray(nalpha, dtype=float), shape).reshape(-1)
-    phib = _phi_beta(res).reshape(-1)
-    flat = {
-        name: {k: getattr(res[name], k).reshape(-1) for k in ("kind", "wn", "zeta", "t_double", "tau")}
-        for name in MODES
-    }
-    lon = res.eigenvalues["longitudinal"].reshape(-1, 4)
-    lat_rs = res["roll-spiral"]
-    rs_zw = (lat_rs.zeta * lat_rs.wn).reshape(-1)
-    out = {name: np.empty(n, dtype=int) for name in LEVEL_MODES}
-    for i in range(n):
-        sp = flat["short-period"]
-        if sp["kind"][i] == "oscillatory":
-            wn, zeta = sp["wn"][i], sp["zeta"][i]
-        else:  # two real roots
-            r1, r2 = sorted(lon[i, :2].real, reverse=True)
-            wn = math.sqrt(r1 * r2) if r1 < 0 else math.nan
-            zeta = -(r1 + r2) / (2 * wn) if r1 < 0 else math.nan
-        if math.isnan(wn):
-            out["short-period"][i] = hq.FAILS
-        else:
-            out["short-period"][i] = max(
-                hq.level_short_period_damping(zeta, category, klass),
-                hq.level_short_period_frequency(wn, nal[i], category, klass),
-            )
-        ph = flat["phugoid"]
-        zeta_p = _nan_to_none(ph["zeta"][i]) if ph["kind"][i] == "oscillatory" else None
-        out["phugoid"][i] = _code(hq.level_phugoid(zeta_p, _nan_to_none(ph["t_double"][i]), category, klass))
-        dr = flat["dutch-roll"]
-        if dr["kind"][i] == "oscillatory":
-            out["dutch-roll"][i] = hq.level_dutch_roll(dr["zeta"][i], dr["wn"][i], phib[i], category, klass)
-        else:
-            out["dutch-roll"][i] = hq.FAILS if math.isfinite(dr["t_double"][i]) else UNRATED_CODE
-        if flat["roll"]["kind"][i] == "real":
-            divergent = math.isfinite(flat["roll"]["t_double"][i])  # a roll that diverges fails 3.3.1.2
-            out["roll"][i] = hq.FAILS if divergent else hq.level_roll(flat["roll"]["tau"][i], category, klass)
-            out["spiral"][i] = hq.level_spiral(_nan_to_none(flat["spiral"]["t_double"][i]), category, klass)
-        else:
-            level = hq.level_roll_spiral(rs_zw[i], category, klass)
-            out["roll"][i] = out["spiral"][i] = level
-    return {k: v.reshape(shape) for k, v in out.items()}
+    nal = np.broadcast_to(np.asarray(nalpha, dtype=float), res.shape).reshape(-1)
+    out = {name: np.empty(len(res), dtype=int) for name in LEVEL_MODES}
+    for i in range(len(res)):
+        for name, level in hq.levels(res.modes_at(i, shapes=hq.SHAPES_READ), nal[i], category, klass).items():
+            out[name][i] = UNRATED_CODE if level == hq.UNRATED else level
+    return {k: v.reshape(res.shape) for k, v in out.items()}
 
 
 @dataclass(frozen=True)
@@ -200,8 +135,15 @@ def level_map(name: str, cg: Sequence[float], m: Sequence[float], category: str 
     category : {"A", "B", "C"}, optional
         The flight-phase category; by default the condition's.
 
-    The levels are those of the airplane's class (``[aircraft] class`` of
-    the data, Class III when they name none), as ``flightdyn handling`` rates it.
+    Returns
+    -------
+    LevelMap
+        Rated in the data's airplane class (``[aircraft] class``; Class III when none is named).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not in ``CONDITIONS`` and ``category`` is not given.
     """
     from . import load
 

@@ -1,52 +1,23 @@
 """Flying-qualities levels of MIL-F-8785C: airplane Classes I to IV, flight-phase Categories A, B and C.
 
-MIL-F-8785C, *Military Specification: Flying Qualities of Piloted
-Airplanes* (5 November 1980), sorts airplanes into classes (section 1.3.1: **I**, small light
-airplanes; **II**, medium weight, low-to-medium manoeuvrability, ``II-L``
-land-based and ``II-C`` carrier-based; **III**, large, heavy,
-low-to-medium manoeuvrability, such as heavy transports; **IV**, high
-manoeuvrability) and flight phases into categories: **A**, non-terminal phases
-that need rapid manoeuvring or precise tracking; **B**, non-terminal phases
-flown with gradual manoeuvres (climb, cruise, descent); **C**, terminal
-phases with gradual manoeuvres and precise flight-path control (take-off,
-approach, landing).  For each mode it gives the limits that separate
+Classes (section 1.3.1): **I** small, light; **II** medium weight (``II-L`` land-based, ``II-C``
+carrier-based); **III** large, heavy; **IV** high manoeuvrability.  Categories: **A** non-terminal,
+rapid manoeuvring or precise tracking; **B** non-terminal, gradual manoeuvres (climb, cruise,
+descent); **C** terminal (take-off, approach, landing).  Level 1 is clearly adequate, Level 2
+adequate with more workload, Level 3 safely controllable.
 
-* **Level 1**: flying qualities clearly adequate for the mission flight phase;
-* **Level 2**: adequate, with some increase in pilot workload or some loss
-  of mission effectiveness;
-* **Level 3**: the airplane can be controlled safely, but the workload is
-  excessive or the mission effectiveness inadequate.
+The ``level_*`` functions return the best level whose limits a figure meets, ``4``
+(:data:`FAILS`) if it fails Level 3, or :data:`UNRATED` for a mode the clause does not cover.
+:func:`requirements` gives the limits of a class and category; :func:`assess` rates an airplane,
+:func:`assess_modes` any named modes (a closed loop's included), ``levels`` one level per mode.
+Not coded: the Category C short-period frequency floor (Figure 3) for Classes I, II-C and IV (rated
+by the CAP alone), Class IV's roll performance, and Table VI's Class IV row for air-to-air combat
+and ground attack.
 
-The functions here return the best level whose limits a figure meets, or
-``4`` (:data:`FAILS`) if it fails even Level 3; :data:`UNRATED` is kept for
-a mode a clause does not cover.  :func:`requirements` gives the limits of a
-class and category, with the clause, table or figure of each
-(:data:`REQUIREMENTS_BY_CATEGORY` holds Class III's).  The class changes the
-Dutch-roll minima (Table VI), the roll-mode time constant (Table VII), the
-short-period frequency floor of Category C (Figure 3: coded for Classes II-L
-and III only; for Classes I, II-C and IV the frequency is judged by its CAP
-alone) and the roll performance (Tables IXa and IXf; Class IV's tables are
-not coded).  Table VI's row for Class IV in air-to-air combat and ground
-attack (zeta_d >= 0.4) is not coded: the flight phases are not told apart
-within a category.  :func:`assess` applies all of them to an airplane, and
-:func:`assess_modes` to any set of named modes (a closed loop's included).
-
-Provenance of the limits
-------------------------
-The primary document could be read only through transcriptions, so each
-limit is one that independent transcriptions agree on (the clause, table or
-figure and its printed page named by them): the flying-qualities checks of
-MathWorks' Aerospace Blockset (``+Aero/+internal/+FlyingQualities/+MIL8785C``,
-as mirrored in ``OpenHUTB/matlab``), the table-by-table transcription
-``docs/mil-f-8785c.md`` of ``TLmaK0/avl-editor`` (commit 07c5402), the
-Python tables of ``Sup1mp/Dinamica_LateroDirecional`` (``Norma.py``, commit
-7526705), and two further test suites typed from the page images.  Where
-they disagree it is said at the limit (:attr:`Requirement.verified` is
-False where fewer than two agree).
-
-The limits are data, not code: ``LIMITS_FILE`` (``flightdyn/data/standards/mil-f-8785c.toml``)
-holds each one with its clause and sources, read once when the module is imported; a missing or
-malformed value is a :class:`ValueError` that names the file and the field.
+The limits are read at import from ``LIMITS_FILE`` (``flightdyn/data/standards/mil-f-8785c.toml``),
+each with its clause and the transcriptions it was taken from (:attr:`Requirement.verified` is False
+where fewer than two agree); a missing or malformed value raises :class:`ValueError` naming the
+file and field.
 """
 
 from __future__ import annotations
@@ -86,6 +57,9 @@ __all__ = [
     "PHI_BETA_THRESHOLD",
     "assess",
     "assess_modes",
+    "LEVEL_MODES",
+    "SHAPES_READ",
+    "levels",
     "FAILS",
     "UNRATED",
 ]
@@ -110,6 +84,8 @@ def aircraft_class(text: str | None, default: str = "III") -> str:
     >>> aircraft_class("ii"), aircraft_class(None)
     ('II-L', 'III')
     """
+    if text in CLASSES:
+        return text
     if text is None or text == "":
         return default
     name = str(text).strip().upper()
@@ -132,10 +108,8 @@ class Requirement:
     quantity : str
         What is limited, in words, with its unit.
     levels : dict
-        Level (1, 2, 3) -> ``(low, high)``; ``None`` for no bound on that side.
-        A level missing from the dict is stated by the clause on another
-        quantity (the phugoid's Level 3 on the time to double); an empty dict is a clause
-        that permits no level (a coupled roll-spiral mode in Category A, clause 3.3.1.4).
+        Level (1, 2, 3) -> ``(low, high)``; ``None`` for no bound on that side.  A missing level
+        is stated on another quantity (the phugoid's Level 3); an empty dict permits no level.
     verified : bool
         False where fewer than two transcriptions agree on the limits.
     sources : str
@@ -163,6 +137,11 @@ class Requirement:
         if hi is not None:
             return f"<= {hi:g}"
         return "no limit"
+
+    @functools.cached_property
+    def texts(self) -> dict:
+        """Level -> :meth:`limits_text`, for every level the requirement states."""
+        return {lv: self.limits_text(lv) for lv in sorted(self.levels)}
 
 
 #: The file of the limits, inside the package: each limit with its clause, table or figure and its sources.
@@ -355,37 +334,33 @@ def _category(cat: str, klass: str = "III") -> dict:
 REQUIREMENTS_BY_CLASS: dict[str, dict[str, dict]] = {k: {c: _category(c, k) for c in CATEGORIES} for k in CLASSES}
 #: The Class III requirements of each flight-phase category.
 REQUIREMENTS_BY_CATEGORY: dict[str, dict] = REQUIREMENTS_BY_CLASS["III"]
-#: Category B (climb, cruise, descent): the book's cruise assessments.
+#: The Class III requirements of Category B.
 REQUIREMENTS = REQUIREMENTS_BY_CATEGORY["B"]
 #: Clause 3.3.1.1: above this value of ``wn_d^2 |phi/beta|_d``, (rad/s)^2, the minimum
 #: ``zeta_d wn_d`` is raised (:func:`dutch_roll_zeta_wn_minimum`).
 PHI_BETA_THRESHOLD = _table()["phi-beta"]["threshold"]
 
 #: Clause 3.3.4.2, Table IXf: Class III, time to achieve a 30° bank angle change, s, by category,
-#: level and speed range ("L", "M", "H"; clause 3.3.4.2: L below 1.8 V_min, H above 0.7 V_max).
-#: Transcribed identically by ``Sup1mp/Dinamica_LateroDirecional`` and a research note quoting
-#: Table IXf (p. 30); the speed ranges by the first only (``LIMITS_FILE``).
+#: level and speed range ("L" below 1.8 V_min, "M", "H" above 0.7 V_max).
 ROLL_PERFORMANCE = {cat: {lv: dict(t) for lv, t in by_lv.items()} for cat, by_lv in _table()["ixf"]["times"].items()}
 
 
-#: Clause 3.3.4.2, Table IXa: Classes I and II, time to achieve a bank angle change, s, and the bank
-#: angle, deg, by class, category and level (``TLmaK0/avl-editor`` ``docs/mil-f-8785c.md``, p. 27;
-#: one transcription only; ``LIMITS_FILE``).
+#: Clause 3.3.4.2, Table IXa: Classes I and II, by class and category: ``(bank angle change, deg,
+#: time of Levels 1, 2, 3, s)``.
 ROLL_PERFORMANCE_IXA = {k: dict(v) for k, v in _table()["ixa"]["times"].items()}
 
 
 def roll_performance_limits(category: str = "B", klass: str = "III", speed_range: str = "M"):
     """The roll-performance requirement of clause 3.3.4.2: ``(bank angle change, deg, {level: time, s})``.
 
-    Class III: Table IXf (30 deg, by speed range :data:`ROLL_PERFORMANCE`); Classes I and II:
-    Table IXa (``ROLL_PERFORMANCE_IXA``; the speed range does not enter).  Class IV's tables
-    are not coded: a :class:`ValueError`.
+    Class III: Table IXf (:data:`ROLL_PERFORMANCE`, by ``speed_range``); Classes I and II: Table IXa
+    (``speed_range`` ignored); Class IV: :class:`ValueError`.
 
     >>> roll_performance_limits("B", "I")
     (60, {1: 1.7, 2: 2.5, 3: 3.4})
     """
     klass = aircraft_class(klass)
-    _req(category, klass)
+    requirements(category, klass)
     if klass == "III":
         return _table()["ixf"]["bank"], {lv: ROLL_PERFORMANCE[category][lv][speed_range] for lv in (1, 2, 3)}
     if klass in ROLL_PERFORMANCE_IXA:
@@ -396,10 +371,6 @@ def roll_performance_limits(category: str = "B", klass: str = "III", speed_range
 
 def requirements(category: str = "B", klass: str = "III") -> dict:
     """The requirements of a flight-phase category for an airplane class (``REQUIREMENTS_BY_CLASS``)."""
-    return _req(category, klass)
-
-
-def _req(category: str, klass: str = "III") -> dict:
     if category not in CATEGORIES:
         raise ValueError(f"flight-phase category must be one of {', '.join(CATEGORIES)}, not {category!r}")
     return REQUIREMENTS_BY_CLASS[aircraft_class(klass)][category]
@@ -422,23 +393,12 @@ def _level(x: float, req: Requirement) -> int | str:
 
 
 def n_alpha(ac: AircraftData) -> float:
-    """Normal-load factor per angle of attack, g per rad.
-
-    The change of lift per radian over the weight,
-    ``n/alpha = qbar S CLalpha / (m g)``; at constant speed a change of
-    angle of attack alpha changes the load factor by ``(n/alpha) alpha``.
-    """
+    """Normal-load factor per angle of attack, ``n/alpha = qbar S CLalpha / (m g)``, g per rad."""
     return ac.qbar * ac.S * ac.CLalpha / (ac.m * ac.g)
 
 
 def cap(wn_sp: float, nalpha: float) -> float:
-    """Control anticipation parameter ``wn_sp**2 / (n/alpha)``, :data:`CAP_UNIT`.
-
-    It measures the initial pitch acceleration per unit of steady normal
-    acceleration that a pilot feels after a step of elevator.  NaN when
-    ``nalpha`` is not positive (an airplane whose lift does not grow with the
-    angle of attack has no CAP; :func:`assess` then fails the clause).
-    """
+    """Control anticipation parameter ``wn_sp**2 / (n/alpha)``, :data:`CAP_UNIT`; NaN unless ``nalpha > 0``."""
     if not nalpha > 0:
         return math.nan
     return wn_sp * wn_sp / nalpha
@@ -450,17 +410,17 @@ def level_short_period_damping(zeta: float, category: str = "B", klass: str = "I
     >>> level_short_period_damping(0.5), level_short_period_damping(0.25)
     (1, 2)
     """
-    return _level(zeta, _req(category, klass)["short-period-damping"])
+    return _level(zeta, requirements(category, klass)["short-period-damping"])
 
 
 def level_short_period_frequency(wn_sp: float, nalpha: float, category: str = "B", klass: str = "III") -> int:
-    """Level of the short-period frequency (clause 3.2.2.1.1): its CAP and, in Categories A and C,
-    the floor on ``wn_sp``; the worse of the two.
+    """Level of the short-period frequency (clause 3.2.2.1.1): the worse of its CAP's level and,
+    where the category and class have one, the floor on ``wn_sp``, rad/s.
 
-    Category B: Level 1 for ``0.085 <= CAP <= 3.6``, Level 2 for ``0.038 <= CAP <= 10``,
-    Level 3 for ``CAP >= 0.038`` (Figure 2).
+    ``nalpha`` in g/rad (``n_alpha``).  Category B: Level 1 for ``0.085 <= CAP <= 3.6``,
+    Level 2 for ``0.038 <= CAP <= 10``, Level 3 for ``CAP >= 0.038``.
     """
-    req = _req(category, klass)
+    req = requirements(category, klass)
     level = _level(cap(wn_sp, nalpha), req["short-period-frequency"])
     if "short-period-wn" in req and level != FAILS:
         floor = req["short-period-wn"]
@@ -479,11 +439,10 @@ def level_phugoid(zeta: float | None, t_double: float | None = None, category: s
     t_double : float or None
         Time to double amplitude, s, for an unstable phugoid.
 
-    Levels 1 and 2 are stated on the damping ratio, Level 3 on the time to
-    double.  A phugoid split into two stable real roots (``zeta`` and
-    ``t_double`` both ``None``) is Level 1.
+    Levels 1 and 2 are stated on ``zeta``, Level 3 on ``t_double``; ``zeta`` and ``t_double``
+    both ``None`` (two stable real roots) is Level 1.
     """
-    req = _req(category, klass)
+    req = requirements(category, klass)
     if zeta is not None:
         level = _level(zeta, req["phugoid-zeta"])
         if level != UNRATED:
@@ -493,39 +452,38 @@ def level_phugoid(zeta: float | None, t_double: float | None = None, category: s
     return _level(t_double, req["phugoid-t2"])
 
 
-def dutch_roll_phi_beta(dr: Mode) -> float:
-    """``wn_d^2 |phi/beta|_d``, (rad/s)^2, of a Dutch-roll mode.
+#: The modes whose eigenvector shape the rules read: the Dutch roll's ``|phi/beta|`` (clause 3.3.1.1).
+SHAPES_READ = ("dutch-roll",)
 
-    ``|phi/beta|_d`` is the ratio of the bank-angle to the sideslip amplitude
-    in the mode's eigenvector (both in rad).  Clause 3.3.1.1 raises the
-    minimum ``zeta_d wn_d`` when this exceeds :data:`PHI_BETA_THRESHOLD`.
-    """
+
+def dutch_roll_phi_beta(dr: Mode) -> float:
+    """``wn_d^2 |phi/beta|_d``, (rad/s)^2, of a Dutch-roll mode (amplitudes of its eigenvector, rad)."""
     return dr.wn**2 * abs(dr.shape["phi"] / dr.shape["beta"])
 
 
-#: Clause 3.3.1.1: the increase of the minimum zeta_d wn_d per (rad/s)^2 of wn^2 |phi/beta| above 20.
+#: Clause 3.3.1.1: level -> increase of the minimum zeta_d wn_d per (rad/s)^2 above the threshold.
 PHI_BETA_SLOPE = dict(_table()["phi-beta"]["slope"])
 
 
 def dutch_roll_zeta_wn_minimum(level: int, phi_beta: float = 0.0, category: str = "B", klass: str = "III") -> float:
-    """The minimum ``zeta_d wn_d`` of a level, raised by clause 3.3.1.1's rule when
-    ``wn_d^2 |phi/beta|_d`` exceeds 20 (rad/s)^2: by 0.014, 0.009, 0.005 (Levels 1, 2, 3) per unit above 20.
+    """The minimum ``zeta_d wn_d``, rad/s, of ``level``, raised when ``phi_beta`` (``wn_d^2 |phi/beta|_d``,
+    ``dutch_roll_phi_beta``) exceeds :data:`PHI_BETA_THRESHOLD` (clause 3.3.1.1).
 
     >>> round(dutch_roll_zeta_wn_minimum(1, 30.0), 3)   # 0.15 + 0.014 * 10
     0.29
     """
-    base = _req(category, klass)["dutch-roll"]["zeta_wn"].levels[level][0] or 0.0
+    base = requirements(category, klass)["dutch-roll"]["zeta_wn"].levels[level][0] or 0.0
     return base + PHI_BETA_SLOPE[level] * max(0.0, phi_beta - PHI_BETA_THRESHOLD)
 
 
 def level_dutch_roll(zeta: float, wn: float, phi_beta: float = 0.0, category: str = "B", klass: str = "III") -> int:
-    """Level of the Dutch roll (clause 3.3.1.1, Table VI): the best level whose three minima
-    (``zeta_d``, ``zeta_d wn_d`` with the phi/beta rule, ``wn_d``) are all met.
+    """Level of the Dutch roll (clause 3.3.1.1, Table VI): the best level whose minima of ``zeta``,
+    ``wn`` (rad/s) and ``zeta wn`` (``dutch_roll_zeta_wn_minimum``) are all met.
 
     >>> level_dutch_roll(0.1, 1.0)   # zeta wn = 0.1 < 0.15: Level 2
     2
     """
-    reqs = _req(category, klass)["dutch-roll"]
+    reqs = requirements(category, klass)["dutch-roll"]
     for level in (1, 2, 3):
         if (
             zeta >= reqs["zeta"].levels[level][0]
@@ -538,46 +496,35 @@ def level_dutch_roll(zeta: float, wn: float, phi_beta: float = 0.0, category: st
 
 def level_roll(tau: float, category: str = "B", klass: str = "III") -> int:
     """Level of the roll-mode time constant, s (clause 3.3.1.2, Table VII)."""
-    return _level(tau, _req(category, klass)["roll"])
+    return _level(tau, requirements(category, klass)["roll"])
 
 
 def level_spiral(t_double: float | None, category: str = "B", klass: str = "III") -> int:
-    """Level of the spiral (clause 3.3.1.3, Table VIII); ``None`` (a stable spiral) is Level 1.
-
-    The clause limits the time to double of a *divergent* spiral; a spiral
-    that converges meets every level.
-    """
+    """Level of a spiral's time to double, s (clause 3.3.1.3, Table VIII); ``None`` (stable) is Level 1."""
     if t_double is None:
         return 1
-    return _level(t_double, _req(category, klass)["spiral"])
+    return _level(t_double, requirements(category, klass)["spiral"])
 
 
 def level_roll_spiral(zeta_wn: float, category: str = "B", klass: str = "III") -> int:
     """Level of a coupled roll-spiral oscillation by its ``zeta_RS wn_RS``, rad/s (clause 3.3.1.4).
 
-    The clause permits the coupled mode only in Categories B and C (Level 1: ``>= 0.5``, Level 2:
-    ``>= 0.3``, Level 3: ``>= 0.15``); in Category A it is not permitted, :data:`FAILS` whatever its
-    damping.
+    Categories B and C: Level 1 ``>= 0.5``, Level 2 ``>= 0.3``, Level 3 ``>= 0.15``; Category A:
+    always :data:`FAILS`.
 
     >>> level_roll_spiral(0.6, "B"), level_roll_spiral(0.6, "A")
     (1, 4)
     """
-    return _level(zeta_wn, _req(category, klass)["roll-spiral"])
+    return _level(zeta_wn, requirements(category, klass)["roll-spiral"])
 
 
 def level_roll_performance(t30: float, category: str = "B", speed_range: str = "M", klass: str = "III") -> int:
-    """Level of the time to bank through the angle of clause 3.3.4.2, s (Table IXf for Class III: 30°).
+    """Level of ``t30``, the time to bank through the angle of :func:`roll_performance_limits`, s.
 
-    ``speed_range`` is ``"L"``, ``"M"`` or ``"H"`` (clause 3.3.4.2: below 1.8
-    V_min, between, above 0.7 V_max).  For another class the time is the one
-    to the bank angle of :func:`roll_performance_limits` (Class I in
-    Categories A and B: 60°).
+    ``speed_range``: ``"L"``, ``"M"`` or ``"H"`` (Class III only, ``ROLL_PERFORMANCE``).
     """
     _bank, times = roll_performance_limits(category, klass, speed_range)
-    for level in (1, 2, 3):
-        if t30 <= times[level]:
-            return level
-    return FAILS
+    return next((level for level in (1, 2, 3) if t30 <= times[level]), FAILS)
 
 
 @dataclass(frozen=True)
@@ -598,8 +545,7 @@ class Assessment:
     verified : bool
         The ``verified`` flag of the requirement used.
     note : str
-        Why a mode is rated the way it is when that is not plain (a split
-        pair, a raised minimum); empty otherwise.
+        How the mode is rated when that is not plain (a split pair, a raised minimum), else empty.
     requirement : str
         Key of the :class:`Requirement` used, empty if none.
     levels : dict
@@ -648,7 +594,7 @@ def _rated(
     levels: dict | None = None,
 ) -> Assessment:
     if levels is None:
-        levels = {lv: req.limits_text(lv) for lv in sorted(req.levels)}
+        levels = dict(req.texts)
     return Assessment(
         mode,
         quantity,
@@ -672,7 +618,7 @@ def _real_pair(m: Mode) -> tuple[float, float]:
 
 
 def _short_period(sp: Mode, nalpha: float, category: str, klass: str) -> list[Assessment]:
-    R = _req(category, klass)
+    R = requirements(category, klass)
     rz, rf = R["short-period-damping"], R["short-period-frequency"]
     note = ""
     if sp.kind == "real-pair":
@@ -702,21 +648,17 @@ def _short_period(sp: Mode, nalpha: float, category: str, klass: str) -> list[As
     else:
         wn, zeta = sp.wn, sp.zeta
     c = cap(wn, nalpha)
+    cap_level, cap_note = _level(c, rf), note
+    if math.isnan(c):
+        cap_level = FAILS
+        cap_note = (
+            f"fails: n/alpha = {nalpha:.3g} g/rad, so the load factor does not follow the angle of attack "
+            "(CLalpha <= 0) and the CAP is undefined"
+        )
     out = [
         _rated("short-period", "zeta_sp", zeta, "-", level_short_period_damping(zeta, category, klass), rz, note),
-        _rated("short-period", "wn_sp^2/(n/alpha)", c, CAP_UNIT, _level(c, rf), rf, note),
+        _rated("short-period", "wn_sp^2/(n/alpha)", c, CAP_UNIT, cap_level, rf, cap_note),
     ]
-    if math.isnan(c):
-        out[1] = _rated(
-            "short-period",
-            "wn_sp^2/(n/alpha)",
-            c,
-            CAP_UNIT,
-            FAILS,
-            rf,
-            f"fails: n/alpha = {nalpha:.3g} g/rad, so the load factor does not follow the angle of attack "
-            "(CLalpha <= 0) and the CAP is undefined",
-        )
     if "short-period-wn" in R:
         floor = R["short-period-wn"]
         wn_level = next((lv for lv in sorted(floor.levels) if _within(wn, floor.levels[lv])), 3)
@@ -729,14 +671,14 @@ def _short_period(sp: Mode, nalpha: float, category: str, klass: str) -> list[As
                 wn_level,
                 floor,
                 note,
-                {**{lv: floor.limits_text(lv) for lv in sorted(floor.levels)}, 3: "no floor"},
+                {**floor.texts, 3: "no floor"},
             )
         )
     return out
 
 
 def _phugoid(ph: Mode, category: str, klass: str) -> Assessment:
-    R = _req(category, klass)
+    R = requirements(category, klass)
     level = level_phugoid(ph.zeta, ph.t_double, category, klass)
     levels = {
         1: R["phugoid-zeta"].limits_text(1),
@@ -761,7 +703,7 @@ def _phugoid(ph: Mode, category: str, klass: str) -> Assessment:
 
 
 def _dutch_roll(dr: Mode, category: str, klass: str) -> list[Assessment]:
-    reqs = _req(category, klass)["dutch-roll"]
+    reqs = requirements(category, klass)["dutch-roll"]
     if dr.kind == "real-pair":
         r1, _ = _real_pair(dr)
         if r1 >= 0:
@@ -823,7 +765,7 @@ def assess_modes(m: dict, nalpha: float, category: str = "B", klass: str = "III"
     """
     klass = aircraft_class(klass)
     lon, lat = m["longitudinal"], m["lateral"]
-    R = _req(category, klass)
+    R = requirements(category, klass)
     out = _short_period(lon["short-period"], nalpha, category, klass)
     out.append(_phugoid(lon["phugoid"], category, klass))
     if lat.get("dutch-roll") is not None:
@@ -842,9 +784,7 @@ def assess_modes(m: dict, nalpha: float, category: str = "B", klass: str = "III"
             )
         )
     roll = lat.get("roll")
-    if roll is not None and max(z.real for z in roll.eigenvalues) >= 0:
-        # Table VII limits the time constant of a roll that converges; it allows no divergence.
-        lam = max(z.real for z in roll.eigenvalues)
+    if roll is not None and (lam := max(z.real for z in roll.eigenvalues)) >= 0:
         t2 = math.log(2) / lam if lam > 0 else math.inf
         note = (
             f"divergent: the roll root is {lam:+.3g} 1/s (bank and roll rate double in {t2:.3g} s); "
@@ -868,10 +808,42 @@ def assess_modes(m: dict, nalpha: float, category: str = "B", klass: str = "III"
                 _rated("spiral", "T2", sp_mode.t_double, "s", level_spiral(sp_mode.t_double, category, klass), r)
             )
         else:
-            # A stable spiral never doubles: its time to double is infinite, which meets every level.
+            # a stable spiral: T2 infinite, Level 1
             half = f", halving in {sp_mode.t_half:.3g} s" if sp_mode.t_half else ""
             note = f"stable: the bank angle converges{half}, so it never doubles"
             out.append(_rated("spiral", "T2", math.inf, "s", 1, r, note))
+    return out
+
+
+#: The modes :func:`levels` rates, in order (a coupled roll-spiral pair rates both roll and spiral).
+LEVEL_MODES = ("short-period", "phugoid", "dutch-roll", "roll", "spiral")
+
+
+def levels(m: dict, nalpha: float, category: str = "B", klass: str = "III") -> dict[str, int | str]:
+    """The level of each mode: the worst level of its clauses in :func:`assess_modes`.
+
+    Parameters
+    ----------
+    m, nalpha, category, klass
+        As for :func:`assess_modes`.
+
+    Returns
+    -------
+    dict
+        Name of :data:`LEVEL_MODES` -> 1, 2, 3, :data:`FAILS`, or :data:`UNRATED` when no clause
+        rates the mode (a Dutch roll split into two stable real roots).  A coupled roll-spiral
+        pair's level is given to both roll and spiral.
+
+    >>> import flightdyn as fd
+    >>> ac = fd.load("b747-200-cruise")
+    >>> levels(fd.modes(ac), n_alpha(ac))
+    {'short-period': 1, 'phugoid': 2, 'dutch-roll': 2, 'roll': 1, 'spiral': 1}
+    """
+    out: dict[str, int | str] = {name: UNRATED for name in LEVEL_MODES}
+    for a in assess_modes(m, nalpha, category, klass):
+        for name in ("roll", "spiral") if a.mode == "roll-spiral" else (a.mode,):
+            if a.level != UNRATED and (out[name] == UNRATED or a.level > out[name]):
+                out[name] = a.level
     return out
 
 
@@ -879,20 +851,16 @@ def assess(ac: AircraftData, category: str = "B", klass: str | None = None) -> l
     """Every requirement of a flight-phase category for the airplane's class applied to its modes.
 
     ``klass`` overrides the class of the data (``[aircraft] class``,
-    :attr:`Aircraft.aircraft_class <flightdyn.aircraft.Aircraft.aircraft_class>`); data that name none are
-    judged as Class III, the class of the book's 747.
+    :attr:`Aircraft.aircraft_class <flightdyn.aircraft.Aircraft.aircraft_class>`); Class III when the
+    data name none.
 
     Returns
     -------
     list of Assessment
-        Short-period damping and CAP (and, in Categories A and C, the
-        frequency floor), phugoid damping (or time to double if unstable),
-        Dutch-roll zeta, zeta wn (with the phi/beta rule) and wn, roll time
-        constant and spiral (time to double, or a stable spiral at Level 1).
-        No mode is left out: a short period or Dutch roll split into real
-        roots gets an entry that says how it is rated (:data:`FAILS` if a root
-        diverges), and a coupled roll-spiral mode is rated by clause 3.3.1.4
-        (which permits it in Categories B and C only: in Category A it fails).
+        Short-period damping, CAP (and frequency floor where there is one), phugoid, Dutch-roll
+        ``zeta``, ``zeta wn`` and ``wn``, roll time constant (or coupled roll-spiral) and spiral.  A
+        short period or Dutch roll split into real roots gets an entry saying how it is rated
+        (:data:`FAILS` if a root diverges).
     """
     if klass is None:
         klass = aircraft_class(getattr(ac, "aircraft_class", ""))

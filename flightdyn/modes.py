@@ -1,52 +1,29 @@
-"""Natural modes: the vocabulary, the rules that name the roots, and the figures of each mode.
+"""Natural modes: their registry, the rules that name the roots, and the figures of each mode.
 
-The vocabulary
---------------
-:data:`MODES` is the one registry of the modes: name, group, title, the
-state each mode's shape is normalised to, and a line on what the motion is.
-Every other module (the sweep, the handling assessment, the recordings, the
-command line, the book) takes the names and titles from here.  Roots that a
-closed loop adds (a washout filter, an actuator, an engine lag) are in
-:data:`ADDED`.
+:data:`MODES` holds each mode's name, group, title and reference state;
+:data:`ADDED` the roots a closed loop adds.  For a root
+:math:`\\lambda = \\sigma \\pm i\\omega_d` the figures are
+:math:`\\omega_n = |\\lambda|`, :math:`\\zeta = -\\sigma/\\omega_n` and
+:math:`T = 2\\pi/\\omega_d` for oscillatory roots, :math:`\\tau = 1/|\\lambda|`
+for real roots, and for both the time to half (:math:`\\sigma < 0`) or double
+(:math:`\\sigma > 0`) amplitude :math:`\\ln 2/|\\sigma|`.
 
-Figures
--------
-For an oscillatory mode, eigenvalue :math:`\\lambda = \\sigma \\pm i\\omega_d`:
-natural frequency :math:`\\omega_n = |\\lambda|`, damping ratio
-:math:`\\zeta = -\\sigma/\\omega_n`, damped period :math:`T = 2\\pi/\\omega_d`,
-and the time to half (:math:`\\sigma < 0`) or double (:math:`\\sigma > 0`)
-amplitude :math:`\\ln 2/|\\sigma|`.  For a real (aperiodic) mode
-:math:`\\lambda`: time constant :math:`\\tau = 1/|\\lambda|` and the time to
-half or double amplitude; :math:`\\omega_n, \\zeta, T` do not apply.
-:func:`figures` computes them for arrays of roots, :func:`mode_figures`
-for one.
+Naming rules (:func:`identify`, for one matrix or a stack):
 
-Identification
---------------
-:func:`identify` names the roots of one state matrix or of a stack of them
-(the sweep), with the same rules:
-
-* Longitudinal: with two complex pairs, the faster is the short period and
-  the slower the phugoid; when a pair has split into real roots the
-  eigenvectors decide: the short period is the angle-of-attack motion, the
-  phugoid the speed motion (roots ranked by :math:`|\\alpha|/(|u|/U_1)`).
-* Lateral-directional: the complex pair is the Dutch roll and, of the two
-  real roots, the faster is the roll subsidence and the slower the spiral.
-  With two complex pairs the one whose eigenvector has the larger sideslip
-  relative to bank angle is the Dutch roll and the other is reported as
-  ``"roll-spiral"`` (``roll`` and ``spiral`` are then ``None``); with no
-  complex pair the two most sideslip-like real roots are a split Dutch roll.
-* A pair that has split into two real roots is reported under its name with
-  ``kind = "real-pair"``: its figures are those of the less stable root,
-  and both roots are in ``eigenvalues``.
-* A closed loop's extra states (filters, actuators) add roots.  In a stack
-  (the sweep), those whose motion lives mostly in the added states
-  (participation factors) are named after them (:data:`ADDED`) and the
-  airplane's roots by the rules above.  One closed loop is named by
-  :func:`follow`: each root by the branch of the root locus it lies on,
-  followed from the open loop, whatever the airplane and the gain; where two
-  branches have met, the airplane mode's name goes to the root that carries
-  the airplane's motion.
+* Longitudinal: of two complex pairs the faster is the short period; otherwise
+  the eigenvectors decide, the short period being the more angle-of-attack-like
+  motion (ranked by :math:`|\\alpha|/(|u|/U_1)`).
+* Lateral: one complex pair is the Dutch roll, the faster real root the roll
+  subsidence, the slower the spiral.  Of two complex pairs the one with the larger
+  :math:`|\\beta|/|\\phi|` is the Dutch roll, the other ``"roll-spiral"`` (``roll``
+  and ``spiral`` then absent); with no complex pair the two most sideslip-like real
+  roots are a split Dutch roll.
+* A pair split into two real roots has ``kind = "real-pair"`` and the figures of
+  its less stable root.
+* Extra states of a closed loop: the roots whose motion lies mostly in the added
+  states (participation factors) are named after them (:data:`ADDED`);
+  :func:`follow` instead names each root of one closed loop by following it from
+  the open loop.
 """
 
 from __future__ import annotations
@@ -90,7 +67,7 @@ LN2 = math.log(2.0)
 
 @dataclass(frozen=True)
 class ModeInfo:
-    """What a mode is called and how its shape is shown.
+    """A mode's name, group, title and reference state.
 
     Attributes
     ----------
@@ -98,12 +75,11 @@ class ModeInfo:
         The key: ``"short-period"``, ``"dutch-roll"``, ...
     group : {"longitudinal", "lateral"}
     title : str
-        For headings and figures: ``"Short period"``.
+        Display title: ``"Short period"``.
     reference : str
-        The state its eigenvector is normalised to (component = 1), so that
-        the shape reads as the textbooks' phasor diagrams.
+        The state the mode's eigenvector is normalised to (component = 1).
     motion : str
-        One line: what the airplane does in this mode.
+        One line describing the motion.
     """
 
     name: str
@@ -113,7 +89,7 @@ class ModeInfo:
     motion: str
 
 
-#: The registry of the natural modes, in the book's order.
+#: The registry of the natural modes, in display order.
 MODES: Mapping[str, ModeInfo] = MappingProxyType(
     {
         m.name: m
@@ -161,7 +137,7 @@ ADDED: Mapping[str, str] = MappingProxyType(
 GROUPS: Mapping[str, tuple[str, ...]] = MappingProxyType(
     {"longitudinal": ("short-period", "phugoid"), "lateral": ("dutch-roll", "roll", "spiral")}
 )
-#: The five classical modes, in the book's order.
+#: The five classical modes, in display order.
 CLASSICAL = GROUPS["longitudinal"] + GROUPS["lateral"]
 #: Reference state of each mode's shape (from :data:`MODES`).
 REFERENCE_STATE: Mapping[str, str] = MappingProxyType({k: m.reference for k, m in MODES.items()})
@@ -233,8 +209,8 @@ class Identification:
         Name -> ``"oscillatory"``, ``"real"``, ``"real-pair"`` or ``""``
         (absent), shape ``(n,)``.
     vectors : numpy.ndarray or None
-        The right eigenvectors ``(n, k, k)`` where they were computed for
-        every case (a single matrix, a closed loop), else ``None``.
+        The right eigenvectors ``(n, k, k)`` when given to ``identify`` or
+        when ``k > 4``, else ``None``.
     """
 
     eigenvalues: np.ndarray
@@ -243,8 +219,8 @@ class Identification:
     vectors: np.ndarray | None = None
 
     def representative(self, name: str) -> np.ndarray:
-        """The root that stands for the mode: the upper member of a complex pair, the less
-        stable root of a split pair, the root of a real mode; NaN where absent.  Shape ``(n,)``."""
+        """The mode's representative root, shape ``(n,)``: the upper member of a complex pair,
+        the less stable root of a split pair, the root of a real mode; NaN where absent."""
         idx, kind = self.groups[name], self.kinds[name]
         vals = self.eigenvalues
         rows = np.arange(len(vals))
@@ -349,7 +325,7 @@ def _participation(vecs: np.ndarray) -> np.ndarray:
 
 
 def identify(group: str, A, *, U1=None, states: Sequence[str] | None = None, vals=None, vecs=None) -> Identification:
-    """Name the roots of one state matrix, or of a stack of them, by the rules of this module.
+    """Name the roots of one state matrix, or of a stack of them (rules in the module summary).
 
     Parameters
     ----------
@@ -360,19 +336,26 @@ def identify(group: str, A, *, U1=None, states: Sequence[str] | None = None, val
         (``u, alpha, q, theta`` or ``beta, p, r, phi``); any further states
         (a closed loop's) are named by ``states``.
     U1 : float or array_like
-        Reference speed, m/s, per case (longitudinal only: it scales ``u``).
+        Reference speed, m/s, per case; required for ``"longitudinal"``.
     states : sequence of str, optional
-        Names of all ``k`` states; the added ones must be keys of
-        :data:`ADDED` (``"washout"``, ``"actuator"``, ...), possibly with a
-        suffix after a colon (``"actuator:rudder"``).
+        Names of all ``k`` states, required when ``k > 4``; the added ones must
+        be keys of :data:`ADDED`, optionally with a suffix after a colon
+        (``"actuator:rudder"``).
     vals, vecs : array_like, optional
-        The eigenvalues ``(n, k)`` and eigenvectors ``(n, k, k)`` if already
-        computed; eigenvectors are otherwise computed only for the cases whose
-        naming needs them.
+        Precomputed eigenvalues ``(n, k)`` and eigenvectors ``(n, k, k)``
+        (``vecs`` needs ``vals``; for ``k > 4`` give both or neither).  Otherwise
+        computed: the eigenvectors for every case if ``k > 4``, else only for the
+        cases whose naming needs them.
 
     Returns
     -------
     Identification
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``group``, a missing ``U1`` (longitudinal), or, when
+        ``k > 4``, a wrong number of ``states`` or an unknown added state.
     """
     A = np.asarray(A, dtype=float)
     single = A.ndim == 2
@@ -463,26 +446,23 @@ class Mode:
     name : str
         A key of :data:`MODES` (or of :data:`ADDED` for a closed loop's added root).
     eigenvalue : complex
-        The root, with non-negative imaginary part (for a split pair: the
-        less stable root).
-    kind : str
-        ``"oscillatory"``, ``"real"`` or ``"real-pair"``.
+        The representative root: imaginary part non-negative; for a split pair
+        the less stable root.
+    kind : {"oscillatory", "real", "real-pair"}
     wn, zeta, period, t_half, t_double, tau : float or None
         Natural frequency (rad/s), damping ratio, damped period (s), time to
         half / double amplitude (s), time constant (s); ``None`` where the
         figure does not apply.
     shape : dict
-        State name -> complex component of the eigenvector, normalised so
-        that the reference state's component is 1.
+        State name -> complex eigenvector component, normalised so that the
+        ``reference`` state's component is 1 (empty for an approximation).
     reference : str
-        That reference state.
+        The state ``shape`` is normalised to.
     eigenvalues : tuple of complex
-        All roots belonging to the mode (one for a real mode, the pair
-        otherwise).
+        All the mode's roots (one for a real mode, the pair otherwise).
     merged : tuple of str
-        In a closed loop, the other branches (added roots, or an airplane
-        mode) whose roots joined this mode's into one complex pair
-        (:func:`follow`); empty otherwise.
+        In a closed loop, the other branches whose roots joined this mode's
+        into one complex pair (:func:`follow`); empty otherwise.
     """
 
     name: str
@@ -511,20 +491,18 @@ class Mode:
         return all(complex(z).real < 0 for z in (self.eigenvalues or (self.eigenvalue,)))
 
     def initial_state(self, amplitude: float = 1.0) -> dict[str, float]:
-        """A start along the mode: ``amplitude`` times the real part of the normalised shape.
+        """Initial state along the mode: ``amplitude`` times the real part of ``shape``.
 
-        The reference state starts at ``amplitude`` (rad for an angle) and every
-        other state at its true ratio to it; released from there, the linear
-        model moves in this mode alone (for an oscillatory mode, the real part
-        of ``shape * exp(lambda t)``, see :meth:`response`).
+        The reference state starts at ``amplitude`` (rad for an angle); from
+        this state the linear model moves in this mode alone (:meth:`response`).
         """
         return {k: float(amplitude * complex(c).real) for k, c in self.shape.items()}
 
     def response(self, t, amplitude: float = 1.0) -> dict[str, np.ndarray]:
         """The linear model's motion from :meth:`initial_state`: ``amplitude Re(shape e^{lambda t})``.
 
-        Exact for an oscillatory or real mode (the eigenvector solution, no
-        integration).  For a split pair only the representative root is used.
+        ``t`` in s; returns state name -> array of the shape of ``t``.  For a
+        split pair only the representative root is used.
         """
         t = np.asarray(t, dtype=float)
         e = np.exp(complex(self.eigenvalue) * t)
@@ -544,15 +522,18 @@ class Mode:
         return out
 
 
+_REAL_TOL = 1e6 * np.finfo(float).eps
+
+
 def _shape(name: str, vec: np.ndarray, states: Sequence[str]) -> tuple[dict, str]:
     ref = REFERENCE_STATE.get(name, "")
     i = list(states).index(ref) if ref in states else -1
-    if i < 0 or abs(vec[i]) <= 1e-9 * float(np.max(np.abs(vec))):
+    size = np.abs(vec)
+    if i < 0 or size[i] <= 1e-9 * float(size.max()):
         # the reference state does not take part in this motion: use the largest component
-        i = int(np.argmax(np.abs(vec)))
+        i = int(size.argmax())
         ref = states[i]
-    v = vec / vec[i]
-    return {s: complex(v[k]) for k, s in enumerate(states)}, ref
+    return dict(zip(states, (vec / vec[i]).astype(complex).tolist())), ref
 
 
 def mode_of(
@@ -564,6 +545,7 @@ def mode_of(
     shape: dict | None = None,
     reference: str = "",
     merged: tuple = (),
+    figures: Mapping | None = None,
 ) -> Mode:
     """A :class:`Mode` from its roots, with its figures: the one place a mode is built.
 
@@ -581,6 +563,8 @@ def mode_of(
     shape, reference, merged
         As the attributes of :class:`Mode` (empty by default: an approximation
         has no eigenvector).
+    figures : Mapping, optional
+        The representative root's figures if already computed (:func:`mode_figures`).
 
     >>> m = mode_of("roll", (complex(-0.5),), "real")
     >>> m.kind, m.tau, m.shape
@@ -595,7 +579,7 @@ def mode_of(
         reference=reference,
         eigenvalues=tuple(eigenvalues),
         merged=merged,
-        **mode_figures(lam),
+        **(mode_figures(lam) if figures is None else figures),
     )
 
 
@@ -610,21 +594,19 @@ def modes_from_matrix(
     A : array_like
         Shape ``(k, k)``; the first four states as in :mod:`flightdyn.linear`.
     U1 : float
-        Reference speed (longitudinal).
+        Reference speed, m/s (longitudinal).
     states : sequence of str, optional
         Names of the states (needed when ``k > 4``; by default those of
         :mod:`flightdyn.linear`).
     closed_loop : bool
-        Name the roots by following them from the open loop (:func:`follow`),
-        the added states' coupling to the airplane's scaled from 0 to 1; for
-        ``k > 4`` only.
+        If ``k > 4``, name the roots with :func:`follow` instead of :func:`identify`.
 
     Returns
     -------
     dict
-        Mode name -> :class:`Mode`, or ``None`` for a mode that is absent
-        (``roll`` and ``spiral`` when they form a ``roll-spiral`` pair).
-        Names: the group's classical modes (and ``roll-spiral`` when present),
+        Mode name -> :class:`Mode`, or ``None`` for a classical mode that is
+        absent (``roll`` and ``spiral`` when they form a ``roll-spiral`` pair).
+        Order: the group's classical modes (and ``roll-spiral`` when present),
         then the added roots.
     """
     A = np.asarray(A, dtype=float)
@@ -637,29 +619,48 @@ def modes_from_matrix(
     else:
         vals, vecs = np.linalg.eig(A)
         ident = identify(group, A, U1=U1, states=names, vals=vals[None], vecs=vecs[None])
+    kinds = {name: str(ident.kinds[name][0]) for name in ident.groups}
+    members = {name: [int(j) for j in idx[0] if j >= 0] for name, idx in ident.groups.items()}
+    reps = {name: complex(ident.representative(name)[0]) for name in ident.groups}
+    return _named(group, kinds, members, vals, vecs, names[:k], reps, merged=merged)
+
+
+def _named(group, kinds, members, vals, vecs, names, reps, figs=None, merged=None, shapes=None):
+    """The modes of one case: each name's kind, root indices ``members`` into ``vals`` (that case's
+    roots; ``vecs`` its eigenvectors) and representative root ``reps``; ``figs`` if the figures are
+    already computed; eigenvector shapes of the names in ``shapes`` only (all if None)."""
+    merged = merged or {}
     out: dict[str, Mode | None] = {}
-    for name, idx in ident.groups.items():
-        kind = str(ident.kinds[name][0])
+    for name, kind in kinds.items():
         if kind == "":
             if name in GROUPS[group]:
                 out[name] = None
             continue
-        members = [int(j) for j in idx[0] if j >= 0]
-        lam = complex(ident.representative(name)[0])
+        members_, lam = members[name], reps[name]
         if kind == "real-pair":
-            pair = tuple(sorted((complex(vals[j].real, 0.0) for j in members), key=lambda z: -z.real))
-            vec = vecs[:, max(members, key=lambda j: vals[j].real)]
+            pair = tuple(sorted((complex(vals[j].real, 0.0) for j in members_), key=lambda z: -z.real))
+            col = max(members_, key=lambda j: vals[j].real)
         elif kind == "oscillatory":
-            top = max(members, key=lambda j: vals[j].imag)
-            pair = (complex(vals[top]), complex(vals[top]).conjugate())
-            vec = vecs[:, top]
+            col = max(members_, key=lambda j: vals[j].imag)
+            pair = (complex(vals[col]), complex(vals[col]).conjugate())
         else:
-            pair = (complex(lam.real, 0.0),)
-            vec = vecs[:, members[0]]
-        if kind != "oscillatory":
-            vec = np.real_if_close(vec, tol=1e6)
-        shape, ref = _shape(name, vec, names[:k])
-        out[name] = mode_of(name, pair, kind, eigenvalue=lam, shape=shape, reference=ref, merged=merged.get(name, ()))
+            pair, col = (complex(lam.real, 0.0),), members_[0]
+        shape, ref = {}, ""
+        if shapes is None or name in shapes:
+            vec = vecs[:, col]
+            if kind != "oscillatory" and (np.abs(vec.imag) < _REAL_TOL).all():  # numpy.real_if_close, tol=1e6
+                vec = vec.real
+            shape, ref = _shape(name, vec, names)
+        out[name] = mode_of(
+            name,
+            pair,
+            kind,
+            eigenvalue=lam,
+            shape=shape,
+            reference=ref,
+            merged=merged.get(name, ()),
+            figures=None if figs is None else figs[name],
+        )
     ordered = [m for m in MODES if MODES[m].group == group and m in out]
     return {**{m: out[m] for m in ordered}, **{m: v for m, v in out.items() if m not in ordered}}
 
@@ -718,11 +719,9 @@ def _matched(prev: np.ndarray, new: np.ndarray) -> np.ndarray | None:
 def follow(group: str, A, *, U1=None, states: Sequence[str]) -> tuple[Identification, dict[str, tuple[str, ...]]]:
     """Name the roots of a closed loop by following each one from the open loop.
 
-    The loop's coupling (the blocks between the airplane's first four states
-    and the added ones) is scaled from 0 to 1.  At 0 the roots are the bare
-    airplane's, named by :func:`identify`, and the added states' own; each
-    root keeps its name along the path, so a root is named by the branch of
-    the root locus it lies on, for any airplane and any gain.
+    The coupling blocks between the first four (airplane) states and the added
+    ones are scaled from 0 to 1; at 0 the roots are named by :func:`identify`
+    (airplane) and by their added state, and each root keeps its name along the path.
 
     Parameters
     ----------
@@ -730,7 +729,7 @@ def follow(group: str, A, *, U1=None, states: Sequence[str]) -> tuple[Identifica
     A : array_like
         The closed loop's state matrix, ``(k, k)`` with ``k > 4``.
     U1 : float
-        Reference speed (longitudinal).
+        Reference speed, m/s (longitudinal).
     states : sequence of str
         Names of the ``k`` states; the added ones keys of :data:`ADDED`.
 
@@ -740,11 +739,15 @@ def follow(group: str, A, *, U1=None, states: Sequence[str]) -> tuple[Identifica
         Of the closed loop (one case).
     merged : dict
         Name -> the names of the other branches whose roots joined its own
-        into one complex pair (empty when no branches joined).  A pair formed
-        by one root of an airplane mode and one of an added state takes the
-        airplane mode's name, and the airplane mode's other root, if it is
-        left on its own, the added state's; a pair of a roll and a spiral root
-        is ``roll-spiral``.
+        into one complex pair.  Such a pair takes the airplane mode's name (and
+        the mode's other root, if left alone, the added state's); a roll and a
+        spiral root make ``roll-spiral``.
+
+    Raises
+    ------
+    ValueError
+        If ``k <= 4``, ``states`` does not name ``k`` states, or an added state
+        is not a key of :data:`ADDED`.
     """
     A = np.asarray(A, dtype=float)
     k = A.shape[0]
@@ -810,15 +813,7 @@ def _joined(roots: np.ndarray, labels: list[str]) -> set[frozenset]:
 
 
 def _by_character(named: list[str], vals, part, met: set[frozenset], plane: set[str]) -> list[str]:
-    """Where an airplane mode's branch has met an added root's, give its name to the root that moves the airplane.
-
-    Two branches that have met and formed one pair no longer say which root continues
-    which (a double root has no order), and near a pole-zero cancellation the motion of
-    a mode can pass to a neighbouring branch.  A real root on an added state's branch
-    whose motion lies mostly in the airplane's states (participation over 1/2) then takes
-    the name of such an airplane mode, if that mode's own root moves the airplane less, and
-    gives it the added state's name in exchange.
-    """
+    """Swap names where an airplane mode's branch met an added root's: the root that moves the airplane more wins."""
     named = list(named)
     share = part[:4, :].sum(axis=0)  # the airplane's share of each root's motion
     scale = max(1.0, float(np.max(np.abs(vals))))
@@ -908,8 +903,7 @@ def _grouped(group: str, vals: np.ndarray, vecs: np.ndarray, labels: list[str], 
 
 
 class _CallableModule(types.ModuleType):
-    """This module, callable as its function :func:`modes`: ``flightdyn.modes(ac)`` is
-    ``flightdyn.modes.modes(ac)``, and ``import flightdyn.modes`` gives the module."""
+    """This module, callable: ``flightdyn.modes(ac)`` is ``flightdyn.modes.modes(ac)``."""
 
     def __call__(self, ac: AircraftData) -> dict[str, dict[str, Mode | None]]:
         return modes(ac)

@@ -1,14 +1,8 @@
 """Parameter sweeps: the natural modes of many variations of one airplane at once.
 
-A design study asks how the modes move when one number changes: the pitch
-stiffness :math:`C_{m_\\alpha}`, the centre of gravity, the dynamic pressure,
-the mass.  Calling :func:`flightdyn.modes.modes` on ``ac.replace(...)`` for
-each value works, but costs a fraction of a millisecond per case in Python.
-:func:`sweep` evaluates the same formulas on NumPy arrays instead: the
-dimensional derivatives of :mod:`flightdyn.derivatives` and the matrices of
-:mod:`flightdyn.linear` are computed once for a whole stack of cases, their
-eigenvalues with one batched :func:`numpy.linalg.eigvals`, and the roots are
-named with the rules of :mod:`flightdyn.modes`, applied to all cases together.
+:func:`sweep` evaluates the formulas of :mod:`flightdyn.derivatives` and
+:mod:`flightdyn.linear` on arrays of cases and names the roots with the rules of
+:mod:`flightdyn.modes`.
 
 Examples
 --------
@@ -21,8 +15,7 @@ Examples
 >>> bool(np.all(res["short-period"].wn > 0))
 True
 
-Changes broadcast together like NumPy arrays, so a grid is two orthogonal
-vectors:
+Changes broadcast together, so a grid is two orthogonal vectors:
 
 >>> grid = sweep(fd.load(), static_margin=np.linspace(0.05, 0.3, 4)[:, None],
 ...              qbar=np.array([10e3, 14e3, 18e3]))
@@ -34,13 +27,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from types import MappingProxyType
 
 import numpy as np
 
 from .aircraft import Aircraft, AircraftData, physical_violations
-from .linear import lateral_descriptor, longitudinal_descriptor
-from .modes import MODES, figures, identify
+from .linear import LATERAL_STATES, LONGITUDINAL_STATES, lateral_descriptor, longitudinal_descriptor
+from .modes import _FIGURES, MODES, Identification, Mode, _named, figures, identify
 
 __all__ = [
     "PSEUDO_KEYS",
@@ -54,7 +48,7 @@ __all__ = [
 ]
 
 #: Mode names reported by :func:`sweep`: those of :data:`flightdyn.modes.MODES`
-#: (``"roll-spiral"`` only where the roll and spiral roots have merged into a complex pair).
+#: (``"roll-spiral"`` present only where the roll and spiral roots form a complex pair).
 MODE_NAMES = tuple(MODES)
 
 #: Keywords of :func:`sweep` that are not data keys, with what they set.
@@ -66,12 +60,7 @@ PSEUDO_KEYS: Mapping[str, str] = MappingProxyType(
 
 
 def static_margin(ac: AircraftData) -> float:
-    """Static margin implied by the data, :math:`-C_{m_\\alpha}/C_{L_\\alpha}` (fraction of c̄).
-
-    The distance from the centre of gravity aft to the neutral point, as a
-    fraction of the mean aerodynamic chord, for the airplane whose pitching
-    moment about the centre of gravity varies as
-    :math:`C_{m_\\alpha} = -C_{L_\\alpha}(x_{np} - x_{cg})/\\bar c`.
+    """Static margin implied by the data, :math:`-C_{m_\\alpha}/C_{L_\\alpha}` (fraction of c̄; positive = stable).
 
     Parameters
     ----------
@@ -88,11 +77,9 @@ def static_margin(ac: AircraftData) -> float:
 class BatchAircraft(AircraftData[np.ndarray]):
     """An aircraft whose values are arrays of one shape: a stack of cases.
 
-    The same fields as :class:`~flightdyn.aircraft.Aircraft` (the data keys,
-    ``axes``; ``g`` and ``theta1``), each an array of :attr:`shape`, so that
-    the formulas of :mod:`flightdyn.derivatives` and :mod:`flightdyn.linear`
-    compute stacks of derivatives and matrices.  Build it with
-    :func:`batch_aircraft`.
+    The data keys of :class:`~flightdyn.aircraft.AircraftData`, each an array of :attr:`shape`
+    (``theta1`` too; ``g`` a float, ``axes`` shared); not the names, sources and sections of
+    :class:`~flightdyn.aircraft.Aircraft`.  Build it with :func:`batch_aircraft`.
 
     Attributes
     ----------
@@ -139,9 +126,8 @@ def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
     KeyError
         For an unknown key.
     ValueError
-        If a case fails the checks of :meth:`~flightdyn.aircraft.Aircraft.replace` (positive
-        sizes, angles within ±90°, a physically possible inertia tensor), or
-        if ``static_margin`` and ``Cmalpha`` are both given.
+        If a case fails the checks of :meth:`~flightdyn.aircraft.Aircraft.replace`,
+        or if ``static_margin`` and ``Cmalpha`` are both given.
     """
     changes = dict(changes)
     sm = changes.pop("static_margin", None)
@@ -166,17 +152,14 @@ def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
 class ModeSweep:
     """One mode over all cases of a sweep (SI: rad/s and s).
 
-    Arrays have the shape of the sweep; a figure that does not apply to a
-    case (as in :class:`~flightdyn.modes.Mode`, where it is ``None``) is NaN,
-    and so is everything where the mode is absent (``kind == ""``).
+    Arrays have the shape of the sweep; NaN where a figure does not apply
+    (``None`` in :class:`~flightdyn.modes.Mode`) or the mode is absent (``kind == ""``).
 
     Attributes
     ----------
     name : str
     eigenvalue : numpy.ndarray of complex
-        The root as :class:`~flightdyn.modes.Mode` reports it: the upper
-        member of a complex pair; for a pair split into two real roots the
-        less stable one.
+        The representative root, as in :class:`~flightdyn.modes.Mode`.
     kind : numpy.ndarray of str
         ``"oscillatory"``, ``"real"``, ``"real-pair"`` or ``""`` (absent).
     wn, zeta, period, t_half, t_double, tau : numpy.ndarray of float
@@ -223,6 +206,8 @@ class SweepResult:
     A : Mapping[str, numpy.ndarray]
         The state matrices, shape ``shape + (4, 4)`` (states as in
         :mod:`flightdyn.linear`, without the heading).
+    identification : Mapping[str, Identification]
+        ``"longitudinal"`` and ``"lateral"``: the named roots of the flattened stack.
     """
 
     shape: tuple
@@ -230,12 +215,79 @@ class SweepResult:
     modes: Mapping[str, ModeSweep]
     eigenvalues: Mapping[str, np.ndarray]
     A: Mapping[str, np.ndarray] = field(repr=False)
+    identification: Mapping[str, Identification] = field(repr=False)
 
     def __getitem__(self, name: str) -> ModeSweep:
         return self.modes[name]
 
     def __len__(self) -> int:
         return int(np.prod(self.shape, dtype=int))
+
+    def modes_at(self, index, shapes=None) -> dict[str, dict[str, Mode | None]]:
+        """The modes of one case, as :func:`flightdyn.modes.modes` gives them for that airplane.
+
+        Parameters
+        ----------
+        index : int or tuple of int
+            A flat index, or an index into ``shape``.
+        shapes : collection of str, optional
+            The modes whose eigenvector shape to compute; all by default.  The others have an
+            empty ``shape`` and ``reference``.
+
+        Returns
+        -------
+        dict
+            ``{"longitudinal": {...}, "lateral": {...}}`` of :class:`~flightdyn.modes.Mode`,
+            named by the sweep's identification.
+        """
+        i = int(np.ravel_multi_index(index, self.shape)) if isinstance(index, tuple) else int(index)
+        out = {}
+        for group, (states, kinds, members, vals, vecs, reps, figs) in self._cases.items():
+            found = _named(
+                group,
+                {k: v[i] for k, v in kinds.items()},
+                {k: v[i] for k, v in members.items()},
+                vals[i],
+                vecs[i],
+                states,
+                {k: v[i] for k, v in reps.items()},
+                {k: v[i] for k, v in figs.items()},
+                shapes=shapes,
+            )
+            if group == "lateral" and found.get("roll-spiral") is None:
+                found.pop("roll-spiral", None)
+            out[group] = found
+        return out
+
+    @cached_property
+    def _cases(self) -> dict:
+        """Per group, as lists over the cases: the states, kinds, root indices, roots, matched
+        eigenvectors, representative roots and figures of every name."""
+        out = {}
+        for group, states in (("longitudinal", LONGITUDINAL_STATES), ("lateral", LATERAL_STATES[:4])):
+            ident = self.identification[group]
+            vals = ident.eigenvalues
+            w, V = np.linalg.eig(self.A[group].reshape(-1, 4, 4))
+            order = np.argmin(np.abs(w[:, None, :] - vals[:, :, None]), axis=-1)
+            vecs = np.take_along_axis(V, order[:, None, :], -1)
+            kinds = {k: v.tolist() for k, v in ident.kinds.items()}
+            members = {k: [[j for j in row if j >= 0] for row in v.tolist()] for k, v in ident.groups.items()}
+            reps = {k: self.modes[k].eigenvalue.reshape(-1).tolist() for k in kinds}
+            figs = {
+                k: [
+                    dict(zip(_FIGURES, row))
+                    for row in zip(
+                        *([_figure(x) for x in getattr(self.modes[k], f).reshape(-1).tolist()] for f in _FIGURES)
+                    )
+                ]
+                for k in kinds
+            }
+            out[group] = (states, kinds, members, vals.tolist(), vecs, reps, figs)
+        return out
+
+
+def _figure(x: float) -> float | None:
+    return None if x != x else x  # NaN: the figure does not apply
 
 
 def _mode_sweep(name: str, ident, shape) -> ModeSweep:
@@ -258,30 +310,29 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
         The base airplane.
     **changes : array_like
         Data keys of ``ac`` (``Cmalpha=np.linspace(-1.5, -0.3, 1000)``,
-        ``m=...``, ``qbar=...``, ``Ixx=...``), in SI units as for
-        :meth:`~flightdyn.aircraft.Aircraft.replace`, or pseudo-keys (:data:`PSEUDO_KEYS`):
-        ``static_margin=`` sets :math:`C_{m_\\alpha} = -C_{L_\\alpha}\\,
-        \\mathrm{SM}`.  All broadcast together; scalars are allowed.
+        ``qbar=...``), in SI units as for :meth:`~flightdyn.aircraft.Aircraft.replace`,
+        or pseudo-keys (:data:`PSEUDO_KEYS`): ``static_margin=`` sets
+        :math:`C_{m_\\alpha} = -C_{L_\\alpha}\\,\\mathrm{SM}`.  All broadcast
+        together; scalars are allowed.
 
     Returns
     -------
     SweepResult
-        Per mode name (:data:`MODE_NAMES`) the arrays of eigenvalue, kind,
-        ``wn, zeta, period, t_half, t_double, tau``; the raw eigenvalues and
-        the state matrices.
+
+    Raises
+    ------
+    KeyError, ValueError
+        As :func:`batch_aircraft`.
 
     Notes
     -----
     Case ``i`` gives the same modes as
-    ``flightdyn.modes.modes(ac.replace(**{k: v[i] ...}))``: the same
-    formulas, evaluated on arrays, and the same identification rules
-    (:mod:`flightdyn.modes`).  Like :meth:`~flightdyn.aircraft.Aircraft.replace`, a change
-    touches only its own key: changing ``qbar`` does not re-trim the
-    airplane (``CL1`` stays), and ``cg`` is recorded but not used by the
-    linear model; use ``static_margin`` or ``Cmalpha`` to move the centre of
-    gravity's effect on pitch stiffness.  The Dutch roll is told from a
-    roll-spiral pair (or from real roots) by its eigenvectors, computed only
-    for the cases that need them.
+    ``flightdyn.modes.modes(ac.replace(**{k: v[i] ...}))``.  A change touches
+    only its own key: changing ``qbar`` does not re-trim the airplane (``CL1``
+    stays), and ``cg`` is not used by the linear model.  To move the centre of
+    gravity pass :func:`flightdyn.equilibrium.cg_transfer`'s (or
+    :func:`flightdyn.equilibrium.loading`'s) changes; ``static_margin`` or
+    ``Cmalpha`` change the pitch stiffness alone.
     """
     batch = batch_aircraft(ac, **changes)
     shape = batch.shape
@@ -304,4 +355,5 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
             {"longitudinal": lon_vals.reshape(shape + (4,)), "lateral": lat_vals.reshape(shape + (4,))}
         ),
         A=MappingProxyType({"longitudinal": A_lon.reshape(shape + (4, 4)), "lateral": A_lat.reshape(shape + (4, 4))}),
+        identification=MappingProxyType({"longitudinal": lon, "lateral": lat}),
     )

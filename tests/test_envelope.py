@@ -161,3 +161,18 @@ def test_the_levels_of_a_sweep_are_those_of_the_airplane_s_class(klass):
             worst[a.mode] = max(worst.get(a.mode, 0), a.level)
     assert {k: int(v[0, 0]) for k, v in levels.items()} == worst
     assert int(levels["dutch-roll"][0, 0]) == (1 if klass == "III" else 2)
+
+
+def test_the_rules_read_no_shape_but_those_they_name():
+    """A stack is rated with only handling.SHAPES_READ's eigenvectors: the levels are those of the
+    modes with every shape, on a grid that splits the Dutch roll and merges roll and spiral."""
+    from flightdyn.sweep import sweep
+
+    ac = fd.load("b747-200-cruise")
+    res = sweep(ac, Cnbeta=np.linspace(-0.2, 0.3, 6)[:, None], Clp=np.array([-0.02, -0.3]), Cnr=-0.28)
+    kinds = {str(k) for name in ("dutch-roll", "roll-spiral") for k in res[name].kind.ravel()}
+    assert {"real-pair", "oscillatory"} <= kinds  # the branches are exercised
+    for i in range(len(res)):
+        for category in ("A", "B", "C"):
+            full = hq.levels(res.modes_at(i), 1.0, category)
+            assert hq.levels(res.modes_at(i, shapes=hq.SHAPES_READ), 1.0, category) == full, (i, category)

@@ -380,3 +380,29 @@ def test_a_limit_missing_or_malformed_names_the_file_and_the_field():
         text = LIMITS_TEXT.replace(old, new)
         with pytest.raises(ValueError, match=message):
             hq._parse(text)
+
+
+def test_the_levels_of_the_cruise_747_by_the_standard_s_numbers():
+    """handling.levels against the limits typed here from MIL-F-8785C for Class III, Category B
+    (not read from the package's data file): Dutch roll (Table VI) zeta >= 0.08, zeta wn >= 0.15,
+    wn >= 0.4 for Level 1 and zeta >= 0.02, zeta wn >= 0.05 for Level 2; phugoid (3.2.1.2)
+    zeta >= 0.04 for Level 1 and >= 0 for Level 2; short period (3.2.2.1.2, Figure 2) 0.30 <= zeta <= 2
+    and 0.085 <= CAP <= 3.6; roll (Table VII) tau <= 1.4 s; a stable spiral meets Level 1."""
+    ac = fd.load("b747-200-cruise")
+    m = fd.modes(ac)
+    sp, ph = m["longitudinal"]["short-period"], m["longitudinal"]["phugoid"]
+    dr, roll, spiral = (m["lateral"][k] for k in ("dutch-roll", "roll", "spiral"))
+    zw = dr.zeta * dr.wn
+    want_dr = 1 if (dr.zeta >= 0.08 and zw >= 0.15 and dr.wn >= 0.4) else 2 if (dr.zeta >= 0.02 and zw >= 0.05) else 3
+    want_ph = 1 if ph.zeta >= 0.04 else 2 if ph.zeta >= 0 else 3
+    cap = sp.wn**2 / hq.n_alpha(ac)
+    want_sp = 1 if (0.30 <= sp.zeta <= 2.0 and 0.085 <= cap <= 3.6) else 2
+    want = {
+        "short-period": want_sp,
+        "phugoid": want_ph,
+        "dutch-roll": want_dr,
+        "roll": 1 if roll.tau <= 1.4 else 2,
+        "spiral": 1 if spiral.t_double is None else 2,
+    }
+    assert hq.levels(m, hq.n_alpha(ac), "B", "III") == want
+    assert want == {"short-period": 1, "phugoid": 2, "dutch-roll": 2, "roll": 1, "spiral": 1}

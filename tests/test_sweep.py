@@ -155,3 +155,34 @@ def test_sweep_against_hand_typed_equations(b747):
     res = sweep(b747, Cmalpha=cmas)
     for k, cma in enumerate(cmas):
         assert match(res.eigenvalues["longitudinal"][k], longitudinal_roots(Cma=cma)) < 1e-8
+
+
+@pytest.mark.parametrize(
+    "grid",
+    [
+        dict(Cmalpha=np.linspace(-0.02, -2.0, 6)[:, None], Cmq=np.array([-20.5, -100.0])),  # split short period
+        dict(Clbeta=np.linspace(-0.6, 0.05, 6)[:, None], Clp=np.linspace(-0.02, -0.6, 3)),  # roll-spiral pair
+        dict(Cnbeta=np.linspace(-0.2, 0.3, 6)[:, None], Cnr=np.array([-0.28, -2.0])),  # split Dutch roll
+    ],
+)
+def test_the_modes_of_one_case_are_those_of_that_airplane(b747, grid):
+    """modes_at(i), built from the sweep's batched roots, against modes() of the replaced airplane:
+    names, kinds, roots, figures and eigenvector shapes (a second path through numpy.linalg.eig)."""
+    res = sweep(b747, **grid)
+    for index in np.ndindex(res.shape):
+        case = b747.replace(**{k: float(v[index]) for k, v in res.parameters.items()})
+        want, got = fd.modes(case), res.modes_at(index)
+        for group in ("longitudinal", "lateral"):
+            assert list(got[group]) == list(want[group]), (index, group)
+            for name, mode in want[group].items():
+                have = got[group][name]
+                if mode is None:
+                    assert have is None
+                    continue
+                assert (have.kind, have.reference) == (mode.kind, mode.reference), (index, name)
+                assert np.allclose(have.eigenvalues, mode.eigenvalues, rtol=1e-10, atol=0)
+                for fig in FIGURES:
+                    w, h = getattr(mode, fig), getattr(have, fig)
+                    assert (w is None and h is None) or h == pytest.approx(w, rel=1e-10), (index, name, fig)
+                for state, c in mode.shape.items():
+                    assert have.shape[state] == pytest.approx(c, rel=1e-8, abs=1e-12), (index, name, state)
