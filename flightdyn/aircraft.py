@@ -1,23 +1,16 @@
 """Aircraft data: the schema, loading from TOML, units and validation.
 
-An aircraft data set describes one airplane at one flight condition in the
-dimensionless form used by Roskam (*Airplane Flight Dynamics and Automatic
-Flight Controls*, Part I, Appendix B): geometry, mass and inertia, the flight
-condition, the steady-state coefficients and the stability and control
-derivatives, all in stability axes except, optionally, the inertias.
+A data set is one airplane at one flight condition: geometry, mass and inertia, the flight
+condition, the steady-state coefficients and the dimensionless stability and control derivatives,
+all in stability axes except, optionally, the inertias.  A value in a data file is one of
 
-A value in a data file is one of
+* a plain number, in SI units (angles in radians, derivatives per radian);
+* a string with one number and its units, ``"5500 ft**2"``, ``"2.5 deg"``, ``"0.0768 1/deg"``,
+  converted by :mod:`pint` (a unit of the wrong dimension, or a comma in the number, is an error);
+* an inline table ``{ value = <number or string>, source = "..." }``.
 
-* a plain number, read in SI units (angles in radians, derivatives per radian);
-* a string with one number and its units, ``"5500 ft**2"``, ``"2.5 deg"``,
-  ``"0.0768 1/deg"``, converted to SI by :mod:`pint`; a unit of the wrong
-  dimension is an error, and so is a number that could be read two ways
-  (``"6,6"``: a decimal comma or a thousands separator?);
-* an inline table ``{ value = <number or string>, source = "..." }`` that
-  also records where the value comes from.
-
-Bad data raise :class:`DataError`, whose message names the file, the field
-(``section.key``), the value as it was written and what was expected.
+Bad data raise :class:`DataError`, naming the file, the field (``section.key``), the value as
+written and what was expected.
 """
 
 from __future__ import annotations
@@ -29,7 +22,7 @@ import re
 import stat
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
@@ -38,12 +31,13 @@ from typing import Any, Generic, TypeVar
 import numpy as np
 
 from .atmosphere import G0
-from .notation import coefficient_latex
+from .notation import data_latex
 
 __all__ = [
     "Aircraft",
     "AircraftData",
     "LATEX",
+    "unit_registry",
     "physical_violations",
     "principal_inertias",
     "DataError",
@@ -72,11 +66,9 @@ class DataError(ValueError):
     source : str
         The file (or ``"<string>"``) the data came from.
     field : str or None
-        ``section.key`` of the offending entry, or ``None`` for file-level
-        problems.
+        ``section.key`` of the offending entry, or ``None`` for file-level problems.
     value : object
-        The offending value as written in the file (a string is shown in
-        double quotes, as TOML writes it), or ``_MISSING``.
+        The offending value as written (a string is shown in double quotes), or ``_MISSING``.
     expected : str
         What was expected instead.
     """
@@ -116,11 +108,7 @@ class _SI:
     unit: str
 
 
-# --------------------------------------------------------------------------
-# Schema: section -> key -> (SI unit, description).  "" means dimensionless
-# (angles in radians, derivatives per radian).  Key order follows Roskam's
-# tables.
-# --------------------------------------------------------------------------
+# Schema: section -> key -> (SI unit, description); "" is dimensionless (angles in rad, derivatives per rad).
 _LEN, _AREA, _MASS, _INERTIA = "m", "m**2", "kg", "kg*m**2"
 _SPEED, _PRESSURE, _ANGLE = "m/s", "Pa", ""
 
@@ -215,41 +203,15 @@ SCHEMA: Mapping[str, Mapping[str, tuple[str, str]]] = MappingProxyType(
 SECTION_OF: Mapping[str, str] = MappingProxyType({k: s for s, keys in SCHEMA.items() for k in keys})
 _KEYS = tuple(SECTION_OF)
 
-#: LaTeX symbol of every data key.
-LATEX: Mapping[str, str] = MappingProxyType(
-    {
-        "S": "S",
-        "cbar": r"\bar c",
-        "b": "b",
-        "m": "m",
-        "Ixx": "I_{xx}",
-        "Iyy": "I_{yy}",
-        "Izz": "I_{zz}",
-        "Ixz": "I_{xz}",
-        "h": "h",
-        "mach": "M",
-        "V": "U_1",
-        "qbar": r"\bar q",
-        "alpha": r"\alpha_1",
-        "gamma": r"\gamma_1",
-        "cg": r"x_{cg}/\bar c",
-        **{k: coefficient_latex(k) for s in ("steady", "longitudinal", "lateral", "control") for k in SCHEMA[s]},
-        "de_min": r"\delta_{e_{min}}",
-        "de_max": r"\delta_{e_{max}}",
-        "ih_min": r"i_{h_{min}}",
-        "ih_max": r"i_{h_{max}}",
-        "da_max": r"\delta_{a_{max}}",
-        "dr_max": r"\delta_{r_{max}}",
-        "alpha_max": r"\alpha_{max}",
-    }
-)
+#: LaTeX symbol of every data key (:func:`flightdyn.notation.data_latex`).
+LATEX: Mapping[str, str] = MappingProxyType({k: data_latex(k) for k in _KEYS})
 
 
 #: Keys that may be omitted, with the value used instead.
 OPTIONAL_DEFAULTS: Mapping[str, float] = MappingProxyType(
     {
         "gamma": 0.0,  # level flight
-        "cg": 0.25,  # quarter chord, Roskam's reference for the moment data
+        "cg": 0.25,  # quarter chord
         "CD0": 0.0,
         "CL0": 0.0,
         "Cm0": 0.0,
@@ -322,10 +284,8 @@ AIRCRAFT_CLASSES = ("I", "II", "II-L", "II-C", "III", "IV")
 _SECTIONS = ("aircraft",) + tuple(SCHEMA)
 _OPTIONAL_SECTIONS = ("shape", "stations", "propulsion")
 _POSITIVE = ("S", "cbar", "b", "m", "Ixx", "Iyy", "Izz", "V", "qbar", "mach")
-#: Bounds no airplane's data go beyond, from a small model airplane (0.01 kg, 0.001 m^2) to beyond the
-#: largest transport (An-225: 640 t, 905 m^2, 88 m span): (low, high, what the value is).  Values outside
-#: are refused at load time, so that nothing downstream overflows; :func:`flightdyn.check.check`
-#: warns about the merely unusual.
+#: key -> (low, high, what the value is): values outside are refused at load time
+#: (:func:`flightdyn.check.check` warns about the merely unusual).
 _PLAUSIBLE = {
     "S": (1e-3, 1e4, "a wing area in m^2"),
     "cbar": (1e-2, 100.0, "a mean aerodynamic chord in m"),
@@ -357,90 +317,15 @@ T = TypeVar("T")
 
 @dataclass(frozen=True, kw_only=True)
 class AircraftData(Generic[T]):
-    """The numeric data of an airplane at a flight condition: one field per data key.
+    """The numeric data of an airplane at a flight condition: one field per key of :data:`SCHEMA`, SI.
 
-    This is what the formulas of :mod:`flightdyn.derivatives`,
-    :mod:`flightdyn.linear` and :mod:`flightdyn.modes` read.  :class:`Aircraft`
-    holds numbers (``AircraftData[float]``); the sweep's
-    :class:`flightdyn.sweep.BatchAircraft` holds arrays of cases
-    (``AircraftData[numpy.ndarray]``), so the same formulas compute one model
-    or a stack of them.  SI units; the field names and meanings are those of
-    :data:`SCHEMA`.
+    :class:`Aircraft` holds numbers (``AircraftData[float]``), :class:`flightdyn.sweep.BatchAircraft`
+    arrays of cases (``AircraftData[numpy.ndarray]``).
     """
 
-    # [geometry]
-    S: T
-    cbar: T
-    b: T
-    # [mass]
-    m: T
-    Ixx: T
-    Iyy: T
-    Izz: T
-    Ixz: T
-    # [flight_condition]
-    h: T
-    mach: T
-    V: T
-    qbar: T
-    alpha: T
-    gamma: T
-    cg: T
-    # [steady]
-    CL1: T
-    CD1: T
-    CTx1: T
-    Cm1: T
-    CmT1: T
-    # [longitudinal]
-    CD0: T
-    CDu: T
-    CDalpha: T
-    CTxu: T
-    CL0: T
-    CLu: T
-    CLalpha: T
-    CLalphadot: T
-    CLq: T
-    Cm0: T
-    Cmu: T
-    Cmalpha: T
-    Cmalphadot: T
-    Cmq: T
-    CmTu: T
-    CmTalpha: T
-    # [lateral]
-    Clbeta: T
-    Clp: T
-    Clr: T
-    Cybeta: T
-    Cyp: T
-    Cyr: T
-    Cnbeta: T
-    CnTbeta: T
-    Cnp: T
-    Cnr: T
-    # [control]
-    CDde: T
-    CLde: T
-    Cmde: T
-    CDih: T
-    CLih: T
-    Cmih: T
-    Clda: T
-    Cldr: T
-    Cyda: T
-    Cydr: T
-    Cnda: T
-    Cndr: T
-    # [limits] (optional: infinite when not given)
-    de_min: T
-    de_max: T
-    ih_min: T
-    ih_max: T
-    da_max: T
-    dr_max: T
-    alpha_max: T
+    for _key in _KEYS:  # one field per data key, in the order of SCHEMA
+        __annotations__[_key] = "T"
+    del _key
     #: The axes of the inertias ``Ixx, Izz, Ixz``: ``"body"`` or ``"stability"``.
     axes: str = "stability"
 
@@ -473,33 +358,28 @@ class AircraftData(Generic[T]):
 class Aircraft(AircraftData[float]):
     """One airplane at one flight condition, in SI units.
 
-    Every data key of :data:`SCHEMA` is a field (``ac.CLalpha``); values are
-    also reached as ``ac["section.key"]`` or ``ac["key"]``.  Instances are
-    immutable; use :meth:`replace` to vary a value.  ``str(ac)`` is one line
-    (name and flight condition); :meth:`table` lists every value with its
-    source.
+    Every data key of :data:`SCHEMA` is a field (``ac.CLalpha``), also reached as
+    ``ac["section.key"]`` or ``ac["key"]``.  Immutable: use :meth:`replace`.  ``str(ac)`` is one
+    line; :meth:`table` lists every value with its source.
 
     Attributes
     ----------
-    name, source : str
-        From the ``[aircraft]`` section.
+    name, source, description, conventions : str
+        From the ``[aircraft]`` section (``description`` and ``conventions`` ``""`` if not given).
     aircraft_class : str
-        Its ``class``: the airplane class of MIL-F-8785C (``"I"`` to
-        ``"IV"``, ``"II-L"``, ``"II-C"``), ``""`` if not given.
+        Its ``class``, the airplane class of MIL-F-8785C (``"I"`` to ``"IV"``, ``"II-L"``,
+        ``"II-C"``) as written; ``""`` if not given.
     shape : Mapping
-        The ``[shape]`` section (:data:`SHAPE_KEYS`, SI and degrees): how the
-        3-D view draws the airplane; empty if not given
-        (:func:`flightdyn.airframe.shape` fills in a generic drawing).
+        The ``[shape]`` section (:data:`SHAPE_KEYS`, SI and degrees) for the 3-D view; empty if not
+        given.
     stations : Mapping
-        The ``[stations]`` section (:data:`STATION_KEYS`, m, body axes from the
-        centre of gravity, x forward, z down): the pilot's seat and the last
-        row of the cabin; empty if not given.
+        The ``[stations]`` section (:data:`STATION_KEYS`, m, body axes from the centre of gravity,
+        x forward, z down); empty if not given.
     station_sources : Mapping
         ``key -> source`` for the stations whose entry carried a ``source``.
     propulsion : Mapping
-        The ``[propulsion]`` section (:data:`PROPULSION_KEYS`, SI): ``engine_y``
-        and ``engine_x`` as tuples (m), ``thrust_max`` and ``windmill_drag``
-        (N); empty if not given.
+        The ``[propulsion]`` section (:data:`PROPULSION_KEYS`): ``engine_y`` and ``engine_x`` as
+        tuples (m), ``thrust_max`` and ``windmill_drag`` (N); empty if not given.
     propulsion_sources : Mapping
         ``key -> source`` for its entries that carried one.
     axes : {"body", "stability"}
@@ -530,7 +410,7 @@ class Aircraft(AircraftData[float]):
     written: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
 
     def __getattr__(self, key: str) -> float:
-        # Only reached for names that are not fields: say what was probably meant.
+        # only reached for names that are not fields
         if key.startswith("__"):
             raise AttributeError(key)
         raise AttributeError(f"'Aircraft' has no attribute or data key '{key}'{_suggest(key, _KEYS)}")
@@ -555,7 +435,7 @@ class Aircraft(AircraftData[float]):
         return "\n".join(lines)
 
     def replace(self, **changes: float | str) -> Aircraft:
-        """Return a copy with some values changed (SI numbers, or ``axes``/``name``).
+        """Return a validated copy with some data keys (SI numbers) or string fields (``axes``, ``name``...) changed.
 
         Examples
         --------
@@ -588,14 +468,15 @@ class Aircraft(AircraftData[float]):
         return out
 
 
-# A dataclass field check: every data key is a field of AircraftData, in schema order.
-assert tuple(f.name for f in fields(AircraftData) if f.name != "axes") == _KEYS
-
 _UREG = None
 
 
-def _ureg():
-    """The pint unit registry, created on first use (importing pint is slow)."""
+def unit_registry():
+    """The pint unit registry the data files' units are read with, created on first use.
+
+    >>> round(unit_registry().Quantity(1.0, "ft").to("m").magnitude, 12)
+    0.3048
+    """
     global _UREG
     if _UREG is None:
         import pint
@@ -665,7 +546,7 @@ def _to_si(raw: Any, si: str, src: str, fld: str) -> float:
         if not unit:
             value = number  # a bare number written as a string: SI
         else:
-            ureg = _ureg()
+            ureg = unit_registry()
             try:
                 q = ureg.Quantity(number, unit)
             except Exception as exc:  # pint raises many kinds of errors
@@ -743,10 +624,8 @@ def principal_inertias(Ixx, Iyy, Izz, Ixz) -> np.ndarray:
 def physical_violations(values: Mapping[str, Any]):
     """The checks that make data unusable, on scalars or on arrays of cases.
 
-    Yields ``(field, bad, expected)`` for each check that fails anywhere:
-    ``field`` is ``section.key``, ``bad`` a boolean array (the cases that fail)
-    and ``expected`` what the value should be.  Used by :func:`from_dict`,
-    :meth:`Aircraft.replace` and :mod:`flightdyn.sweep`.
+    Yields ``(field, bad, expected)`` for each check that fails anywhere: ``field`` is
+    ``section.key``, ``bad`` a boolean array (the cases that fail), ``expected`` a sentence.
     """
     for key in _KEYS:
         x = np.asarray(values[key], dtype=float)
@@ -799,8 +678,7 @@ def physical_violations(values: Mapping[str, Any]):
     bad = ~(np.asarray(values["alpha_max"]) > np.asarray(values["alpha"]))
     if np.any(bad):
         yield "limits.alpha_max", bad, "expected an angle above the steady angle of attack alpha"
-    # A rigid body's inertia tensor is positive definite and its principal
-    # moments satisfy the triangle inequalities I1 + I2 >= I3.
+    # a rigid body: positive definite inertia tensor, principal moments with I1 + I2 >= I3
     ixx, iyy, izz, ixz = (np.asarray(values[k], dtype=float) for k in ("Ixx", "Iyy", "Izz", "Ixz"))
     principal = principal_inertias(ixx, iyy, izz, ixz)
     bad = (ixx * izz - ixz * ixz <= 0) | (principal[..., 0] <= 0)
@@ -859,10 +737,7 @@ def _shape(table: Mapping[str, Any], source: str) -> dict[str, Any]:
         if key not in SHAPE_KEYS:
             raise DataError(source, fld, raw, f"unknown key{_suggest(key, tuple(SHAPE_KEYS))}")
         kind = SHAPE_KEYS[key][0]
-        if isinstance(raw, Mapping):
-            if "value" not in raw or set(raw) - {"value", "source"}:
-                raise DataError(source, fld, dict(raw), 'expected an inline table { value = ..., source = "..." }')
-            raw = raw["value"]
+        raw = _entry(raw, source, fld, key, None)
         if kind == "length":
             x = _to_si(raw, "m", source, fld)
             if not (math.isfinite(x) and 0 < x < 1000):
@@ -895,12 +770,12 @@ def _shape(table: Mapping[str, Any], source: str) -> dict[str, Any]:
     return out
 
 
-def _entry(raw: Any, source: str, fld: str, key: str, sources: dict[str, str]) -> Any:
+def _entry(raw: Any, source: str, fld: str, key: str, sources: dict[str, str] | None) -> Any:
     """The value of a data entry, plain or ``{ value = ..., source = "..." }``; its source goes into ``sources``."""
     if isinstance(raw, Mapping):
         if "value" not in raw or set(raw) - {"value", "source"}:
             raise DataError(source, fld, dict(raw), 'expected an inline table { value = ..., source = "..." }')
-        if "source" in raw:
+        if "source" in raw and sources is not None:  # None: a [shape] entry, whose source is not read
             if not isinstance(raw["source"], str):
                 raise DataError(source, fld + ".source", raw["source"], "expected a string")
             sources[key] = raw["source"]
@@ -1019,14 +894,9 @@ def from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Aircraft:
             if not isinstance(val, str):
                 raise DataError(source, f"{section}.{key}", val, "expected a string")
             strings[key] = val
-    aircraft_table = data.get("aircraft")
-    if aircraft_table is None:
-        raise DataError(source, "aircraft", _MISSING, "required section [aircraft] is missing")
-    for key in aircraft_table:
+    for key, val in data["aircraft"].items():  # present: its required name was read above
         if key not in _STRING_KEYS["aircraft"]:
-            raise DataError(
-                source, f"aircraft.{key}", aircraft_table[key], f"unknown key{_suggest(key, _STRING_KEYS['aircraft'])}"
-            )
+            raise DataError(source, f"aircraft.{key}", val, f"unknown key{_suggest(key, _STRING_KEYS['aircraft'])}")
 
     values: dict[str, float] = {}
     written: dict[str, Any] = {}
@@ -1065,13 +935,10 @@ def from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Aircraft:
             klass,
             "an airplane class of MIL-F-8785C: " + ", ".join(f'"{c}"' for c in AIRCRAFT_CLASSES),
         )
-    axes = strings["axes"]
-    if axes not in _AXES:
-        raise DataError(source, "mass.axes", axes, 'expected "body" or "stability"' + _suggest(axes, _AXES))
     ac = Aircraft(
         name=strings["name"],
         source=strings["source"],
-        axes=axes,
+        axes=strings["axes"],  # checked by _validate
         provenance=MappingProxyType(provenance),
         path=source,
         description=strings.get("description", ""),
@@ -1161,8 +1028,7 @@ def load(name_or_path: str | Path = "b747-200-cruise") -> Aircraft:
     Raises
     ------
     DataError
-        If the file is missing, not a regular file, too large, unreadable,
-        not TOML, or its data are bad.
+        If the file is missing, not a regular file, too large, unreadable, not TOML, or its data are bad.
 
     Examples
     --------

@@ -1,12 +1,8 @@
-"""Notation: the one map from the package's keys to symbols.
+"""Notation: LaTeX and plain-text symbols of the package's ASCII keys.
 
-Data keys (``CLalphadot``), dimensional-derivative keys (``Zalphadot``) and
-state names (``alpha``) are plain ASCII; the book writes them as
-:math:`C_{L_{\\dot\\alpha}}`, :math:`Z_{\\dot\\alpha}`, :math:`\\alpha`.  Every
-LaTeX symbol of the package (:data:`flightdyn.aircraft.LATEX`,
-:data:`flightdyn.derivatives.LATEX`, the SymPy symbols of
-:mod:`flightdyn.derivation`) and every plain-text symbol of a figure or a
-recording is made here, from :data:`SUBSCRIPTS` and :data:`TEXT`.
+Coefficient keys (``CLalphadot``) and dimensional-derivative keys (``Zalphadot``)
+map to LaTeX (:math:`C_{L_{\\dot\\alpha}}`, :math:`Z_{\\dot\\alpha}`); state and
+input names (``alpha``) to LaTeX (:data:`SUBSCRIPTS`) or Unicode (:data:`TEXT`).
 
 Examples
 --------
@@ -23,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from types import MappingProxyType
 
-__all__ = ["SUBSCRIPTS", "TEXT", "subscript_latex", "coefficient_latex", "derivative_latex"]
+__all__ = ["SUBSCRIPTS", "TEXT", "subscript_latex", "coefficient_latex", "derivative_latex", "data_latex"]
 
 #: LaTeX of the variables that appear as subscripts (and as states and inputs).
 SUBSCRIPTS: Mapping[str, str] = MappingProxyType(
@@ -108,3 +104,32 @@ def derivative_latex(key: str) -> str:
     if rest.startswith("T") and len(rest) > 1:
         return f"{head}_{{T_{{{subscript_latex(rest[1:])}}}}}"
     return f"{head}_{{{subscript_latex(rest)}}}"
+
+
+# Data keys that are not coefficients (flightdyn.aircraft.SCHEMA).
+_DATA = {
+    "cbar": r"\bar c",
+    "Ixx": "I_{xx}",
+    "Iyy": "I_{yy}",
+    "Izz": "I_{zz}",
+    "Ixz": "I_{xz}",
+    "mach": "M",
+    "V": "U_1",
+    "qbar": r"\bar q",
+    "alpha": r"\alpha_1",
+    "gamma": r"\gamma_1",
+    "cg": r"x_{cg}/\bar c",
+    "de_min": r"\delta_{e_{min}}",
+    "de_max": r"\delta_{e_{max}}",
+    "ih_min": r"i_{h_{min}}",
+    "ih_max": r"i_{h_{max}}",
+    "da_max": r"\delta_{a_{max}}",
+    "dr_max": r"\delta_{r_{max}}",
+    "alpha_max": r"\alpha_{max}",
+}
+
+
+def data_latex(key: str) -> str:
+    """LaTeX of a data key: ``"cbar"`` -> ``\\bar c``, ``"V"`` -> ``U_1``, a coefficient by
+    :func:`coefficient_latex`; other keys (``S``, ``m``, ``h``) unchanged."""
+    return _DATA.get(key) or coefficient_latex(key)
