@@ -1,40 +1,19 @@
-"""The nonlinear rigid-body equations of motion, trimmed, integrated and linearised.
+"""The nonlinear six-degree-of-freedom equations of motion: trimmed, integrated and linearised.
 
-This is the model the linear one is derived from (the thesis's Appendix C
-before any approximation): a rigid airplane over a flat, non-rotating earth
-with uniform gravity, in still air of constant density (or, with
-``density="isa"``, of the standard atmosphere's density at each height).
-
-The equations of motion are :mod:`flightdyn.rigidbody`'s, which are the ones
-:func:`flightdyn.derivation.newton_euler` derives (compiled from SymPy), so
-the simulator integrates the equations of the derivation chapters.  What
-varies is the aerodynamic model (:mod:`flightdyn.aerodynamics`): the
-coefficient form (the default), or Appendix B's dimensional derivatives
-about the data's steady state (``aerodynamics="derivatives"``, whose
-linearisation is the linear model exactly: the derivation's check).
+A rigid airplane over a flat, non-rotating earth with uniform gravity, in still air of constant
+density (or, with ``density="isa"``, the standard atmosphere's density at each height).  The
+equations of motion are :mod:`flightdyn.rigidbody`'s; the aerodynamic model
+(:mod:`flightdyn.aerodynamics`) is the coefficient form (default) or the dimensional derivatives
+about the data's steady state (``aerodynamics="derivatives"``).  The :math:`\\dot\\alpha` terms
+are solved exactly, with no filter or lag.
 
 Axes
 ----
-The body-fixed axes are the **stability axes of the trim condition**: the
-x axis lies along the steady velocity, so it sits :math:`\\alpha_1` below
-the body reference line for which :math:`C_{L_0}` and :math:`C_{m_0}` are
-given.  :math:`\\alpha, \\beta` below are measured from these axes (zero at
-trim); the aerodynamic angle of attack of the reference line is
-:math:`\\alpha_1 + \\alpha`.  The inertias are those of
-:func:`flightdyn.derivatives.stability_inertia` (rotated through the trim
-:math:`\\alpha_1` if the data give body axes).
-
-The :math:`\\dot\\alpha` terms make the equations implicit (the lift
-depends on :math:`\\dot\\alpha`, which depends on the accelerations); the
-loop is solved exactly, once, in :mod:`flightdyn.rigidbody`, the nonlinear
-counterpart of the factor :math:`U_1 - Z_{\\dot\\alpha}` of the linear
-equations.  No filter or lag is added.
-
-Linearised about the trim, the model is the one of :mod:`flightdyn.linear`
-for the aircraft ``trim.data_at_trim`` (the data with the steady values the
-trim actually has); :meth:`NonlinearModel.linearize` computes that
-linearisation by finite differences and returns python-control systems with
-the linear model's named signals.
+Body axes are the stability axes of the trim: x along the steady velocity, :math:`\\alpha_1` below
+the reference line of :math:`C_{L_0}, C_{m_0}`; :math:`\\alpha, \\beta` are measured from them
+(zero at trim).  Inertias are :func:`flightdyn.derivatives.stability_inertia`'s.  Linearised about
+the trim (:meth:`NonlinearModel.linearize`), the model is :mod:`flightdyn.linear`'s for
+``trim.data_at_trim``.
 """
 
 from __future__ import annotations
@@ -92,7 +71,7 @@ STATE_UNITS = {
     "h": "m",
 }
 #: Control increments from trim a ``controls`` function may return (rad; CTx dimensionless; N, an
-#: added yawing moment, N m, for an asymmetric thrust).
+#: added yawing moment, N m).
 CONTROLS = ("de", "ih", "da", "dr", "CTx", "N")
 #: The linear model's states, as functions of the nonlinear state (see :func:`to_perturbations`).
 PERTURBATIONS = LONGITUDINAL_STATES + LATERAL_STATES
@@ -104,43 +83,44 @@ class NonlinearModel:
     Parameters
     ----------
     ac : Aircraft
-        The data (stability-axis derivatives per radian).
     trim_point : flightdyn.equilibrium.TrimPoint, optional
         A trim computed before; by default the model's own (see ``trim``).
     aerodynamics : {"coefficients", "derivatives"}
-        The aerodynamic model (:mod:`flightdyn.aerodynamics`).  With
-        ``"derivatives"`` the trim is the data's steady state itself.
+        The aerodynamic model (:mod:`flightdyn.aerodynamics`).
     surface : {"de", "ih"}
         The surface that trims in pitch (the other stays at 0).
     speed : float, optional
-        Trim speed, m/s (default: the data's ``V``), at the data's altitude
-        and weight, with the data's density.
+        Trim speed, m/s (default: the data's ``V``, or the ``trim_point``'s), at the data's altitude,
+        weight and density; coefficient aerodynamics only.
     density : {"constant", "isa"}
-        The air density along the flight: the data's everywhere (the
-        default, as the linear model assumes), or varying with height as in
-        the standard atmosphere (coefficient aerodynamics only; see
-        :func:`flightdyn.aerodynamics.coefficient_model`).  The trim is the
-        same either way.
+        The data's density everywhere, or the standard atmosphere's at each height (coefficient
+        aerodynamics only; :func:`flightdyn.aerodynamics.coefficient_model`).  The trim is the same.
 
     Attributes
     ----------
     trim : flightdyn.equilibrium.TrimPoint
-        The steady straight flight at ``speed`` (and the data's flight-path
-        angle) that the model's own equations give: angle of attack, trimming
-        surface and thrust found with :func:`scipy.optimize.root`, the other
-        pitch surface at 0, wings level (its ``residual`` is what is left).
-        It is the closed-form :func:`flightdyn.equilibrium.trim` found a
-        second way.  ``trim.data_at_trim`` is the data made consistent with it,
-        ``trim.state`` its 12 states.  With ``aerodynamics="derivatives"``
-        it is the data's own steady state.
+        Steady straight flight at ``speed`` and the data's flight-path angle, wings level: angle of
+        attack, trimming surface and thrust from :func:`scipy.optimize.root` (``residual`` is what
+        is left); :func:`flightdyn.equilibrium.trim` with the same surface agrees.  With
+        ``aerodynamics="derivatives"``, the data's own steady state (``surface`` is not used).
     U1 : float
-        Trim speed, m/s.
+        Trim speed, m/s: the trim's (``speed``, the ``trim_point``'s, or the data's ``V``).
+    alpha1 : float
+        Trim angle of attack, rad.
     rho : float
-        Air density, kg/m³, :math:`2\\bar q/U_1^2` of the data.
+        Air density, kg/m³: :math:`2\\bar q/V^2` of the data.
     inertia : dict
         ``Ixx, Iyy, Izz, Ixz`` in the trim stability axes, kg m².
     body : RigidBody
         Mass, inertia and gravity with the equations of motion.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``aerodynamics``, ``density`` or ``surface``, ``density="isa"`` or a
+        ``speed`` with derivative aerodynamics, or a ``speed`` that is not the ``trim_point``'s.
+    flightdyn.equilibrium.TrimError
+        If the root-finder finds no steady flight.
     """
 
     def __init__(
@@ -161,9 +141,16 @@ class NonlinearModel:
             raise ValueError("a varying density needs aerodynamics='coefficients'")
         if surface not in SURFACES:
             raise ValueError(f"surface must be one of {', '.join(SURFACES)}, not {surface!r}")
+        if speed is not None and aerodynamics == "derivatives":
+            raise ValueError(
+                "speed is for aerodynamics='coefficients': the derivative model flies about the data's "
+                f"steady state, at V = {ac.V:g} m/s"
+            )
+        if trim_point is not None and speed is not None and not math.isclose(speed, trim_point.speed, rel_tol=1e-12):
+            raise ValueError(f"speed {speed:g} m/s is not the trim_point's speed, {trim_point.speed:g} m/s")
         self.data = ac
         self.aerodynamics = aerodynamics
-        self.U1 = float(ac.V if speed is None else speed)
+        self.U1 = float(ac.V if speed is None else speed) if trim_point is None else float(trim_point.speed)
         self.rho = 2.0 * ac.qbar / ac.V**2
         self.g = ac.g
         self.density = density
@@ -194,18 +181,19 @@ class NonlinearModel:
         de, ih, da, dr : float
             Elevator, stabiliser, aileron and rudder deflections, rad.
         CTx : float
-            Thrust-setting coefficient (thrust :math:`= \\bar q S(C_{T_x} + C_{T_{x_u}}\\hat u)`).
+            Thrust-setting coefficient (coefficient aerodynamics: thrust
+            :math:`= \\bar q S(C_{T_x} + C_{T_{x_u}}\\hat u)`; derivative aerodynamics: it adds
+            :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})` to the force :math:`X`).
         N : float
-            A yawing moment added to the aerodynamic one, N m, positive nose
-            right (an asymmetric thrust, :func:`flightdyn.equilibrium.asymmetric_yawing_moment`).
+            A yawing moment added to the aerodynamic one, N m, positive nose right
+            (e.g. :func:`flightdyn.equilibrium.asymmetric_yawing_moment`).
 
         Returns
         -------
         xdot : list of float
             The 12 derivatives.
         alphadot : float
-            The rate of change of angle of attack (solved with the
-            :math:`\\dot\\alpha` lift, see the module notes), rad/s.
+            The rate of change of angle of attack, rad/s.
         """
         x = x.tolist() if isinstance(x, np.ndarray) else x
         loads, per_alphadot = self._loads(x, self.alpha1, de, ih, da, dr, CTx)
@@ -216,8 +204,7 @@ class NonlinearModel:
     def rhs(self, t: float, x, controls: Callable | None = None) -> list:
         """``dx/dt`` at time ``t`` for :func:`scipy.integrate.solve_ivp`.
 
-        ``controls(t)``, if given, returns a mapping of increments from trim
-        with keys among :data:`CONTROLS`.
+        ``controls(t)``, if given, returns increments from trim keyed by :data:`CONTROLS`.
         """
         tr = self.trim
         de, ih, da, dr, ctx, n = tr.de, tr.ih, 0.0, 0.0, self._CTx, 0.0
@@ -271,7 +258,7 @@ class NonlinearModel:
         Parameters
         ----------
         step : float
-            Relative step of the central differences (see :meth:`jacobians`).
+            Step of the central differences, relative for ``u`` (see :meth:`jacobians`).
         heading : bool
             Include the heading ψ as a fifth lateral state, as
             ``flightdyn.lateral(ac, heading=True)``.
@@ -279,15 +266,11 @@ class NonlinearModel:
         Returns
         -------
         dict
-            ``{"longitudinal": StateSpace, "lateral": StateSpace}`` with the
-            named states, inputs and outputs of
+            ``{"longitudinal": StateSpace, "lateral": StateSpace}`` with the signals of
             :func:`flightdyn.longitudinal <flightdyn.linear.longitudinal>` and
-            :func:`flightdyn.lateral <flightdyn.linear.lateral>` (``u, alpha, q, theta``, inputs
-            ``de, ih``; ``beta, p, r, phi`` [``psi``], inputs ``da, dr``).
-            For the trimmed aircraft ``trim.data_at_trim`` they equal the
-            linear model (:mod:`flightdyn.linear`) to the accuracy of the
-            differences; the blocks that couple the two sets are zero for a
-            symmetric airplane in straight flight (:func:`jacobian` returns them).
+            :func:`flightdyn.lateral <flightdyn.linear.lateral>`: states ``u, alpha, q, theta``,
+            inputs ``de, ih``; states ``beta, p, r, phi`` [``psi``], inputs ``da, dr``.  The
+            coupling blocks are left out (:func:`jacobian` returns them).
 
         Examples
         --------
@@ -312,7 +295,7 @@ class NonlinearModel:
 
 
 def _data_trim(model: NonlinearModel) -> TrimPoint:
-    """The data's own steady state (the derivative model is built about it)."""
+    """The data's own steady state, as a TrimPoint."""
     ac = model.data
     q = ac.qbar
     x = np.zeros(12)
@@ -354,7 +337,7 @@ def _solve_trim(model: NonlinearModel, surface: str, speed: float) -> TrimPoint:
         f = model.accelerations(x, de, ih, 0.0, 0.0, ctx)[0]
         return [f[0] / model.g, f[2] / model.g, f[4] * ac.cbar / model.g]
 
-    # start from the linear estimate: lift = weight at the data's slope, no surface, thrust = drag
+    # initial guess: lift = weight on the data's lift slope, no surface, thrust = drag
     q = 0.5 * model.rho * speed**2
     cl = ac.m * ac.g * math.cos(gamma) / (q * ac.S)
     alpha0 = ac.alpha + (cl - ac.CL1) / ac.CLalpha
@@ -364,8 +347,7 @@ def _solve_trim(model: NonlinearModel, surface: str, speed: float) -> TrimPoint:
         method="hybr",
         options={"xtol": 1e-13},
     )
-    # hybr may stop with "not making good progress" once it is at round-off:
-    # judge the result by its residual instead of by the flag
+    # judged by the residual, not sol.success (hybr may report no progress at round-off)
     if not np.all(np.isfinite(sol.x)) or max(abs(r) for r in residual(sol.x)) > 1e-10:
         raise TrimError(
             f"no steady straight flight found for {ac.name} at {speed:.1f} m/s with {surface} trimming ({sol.message})"
@@ -431,11 +413,9 @@ class Simulation:
 def to_perturbations(model: NonlinearModel, x) -> dict[str, np.ndarray]:
     """The states of the linear model for nonlinear states ``x``.
 
-    ``u`` is the change of airspeed :math:`V - U_1`, ``alpha`` and ``beta``
-    the aerodynamic angles from the trim stability axes, ``theta`` the change
-    of pitch attitude from :math:`\\theta_1`; ``p, q, r, phi, psi`` as they
-    are.  To first order in the perturbations these are the linear model's
-    :math:`u, \\alpha, \\beta, \\ldots`.
+    ``u`` is :math:`V - U_1`, ``alpha`` = :math:`\\arctan(w/u)` and ``beta`` = :math:`\\arcsin(v/V)`
+    from the trim stability axes, ``theta`` the change from the trim's pitch attitude;
+    ``p, q, r, phi, psi`` as they are.
 
     Parameters
     ----------
@@ -477,6 +457,11 @@ def from_perturbations(model: NonlinearModel, **pert: float) -> np.ndarray:
     -------
     numpy.ndarray
         12 states; position at the trim state's.
+
+    Raises
+    ------
+    KeyError
+        For a name not in :data:`PERTURBATIONS`.
     """
     unknown = set(pert) - set(PERTURBATIONS)
     if unknown:
@@ -495,11 +480,8 @@ def from_perturbations(model: NonlinearModel, **pert: float) -> np.ndarray:
 def states_from_perturbations(model: NonlinearModel, t, pert: Mapping[str, np.ndarray]) -> np.ndarray:
     """Full 12-state histories from histories of perturbations, e.g. a linear response.
 
-    Each sample is mapped with :func:`from_perturbations`; the position is
-    then the integral (trapezoidal rule over ``t``) of the body velocity
-    rotated into earth axes by the Euler angles.  This puts a linear model's
-    response on the same footing as a :class:`Simulation` (for plots or a 3-D
-    replay of both airplanes side by side).
+    Each sample is mapped with :func:`from_perturbations`; the position is the trapezoidal integral
+    over ``t`` of the velocity in earth axes, from the trim state's.
 
     Parameters
     ----------
@@ -553,9 +535,8 @@ def simulate(
     controls : callable, optional
         ``controls(t) -> {"de": ..., ...}``: increments from trim (:data:`CONTROLS`).
     method, rtol, atol, max_step
-        Passed to :func:`~scipy.integrate.solve_ivp`.  The default absolute
-        tolerances are 1e-9 of the trim speed for velocities, 1e-11 for
-        angles and rates and 1e-6 m for positions.
+        Passed to :func:`~scipy.integrate.solve_ivp`.  Default ``atol``: 1e-9 of the trim speed
+        for velocities, 1e-11 for rates and angles, 1e-6 m for positions.
 
     Returns
     -------
@@ -585,19 +566,16 @@ def simulate(
 
 
 def jacobian(model: NonlinearModel, step: float = 1e-6) -> dict[str, np.ndarray]:
-    """The linearisation at trim as arrays, with the blocks that couple the two sets.
+    """The state Jacobian at trim as arrays, with the blocks that couple the two sets.
 
-    The states are the perturbations of :func:`to_perturbations`,
-    longitudinal ``[u, alpha, q, theta]`` and lateral ``[beta, p, r, phi]``
-    as in :mod:`flightdyn.linear`; :meth:`NonlinearModel.linearize` gives
-    the same as python-control systems with their inputs.
+    States ``[u, alpha, q, theta]`` and ``[beta, p, r, phi]`` (:func:`to_perturbations`); ``step``
+    as :meth:`NonlinearModel.linearize`.
 
     Returns
     -------
     dict
-        ``"longitudinal"`` and ``"lateral"`` (4 x 4), and ``"coupling"``: the
-        8 x 8 matrix of all perturbations but the heading, whose off-diagonal
-        blocks are zero for a symmetric airplane in straight flight.
+        ``"longitudinal"`` and ``"lateral"`` (4 x 4), and ``"coupling"``: the 8 x 8 matrix of all
+        perturbations but the heading.
     """
     J = model.jacobians(step)[0][:8, :8]
     return {"longitudinal": J[:4, :4], "lateral": J[4:, 4:], "coupling": J}
@@ -625,11 +603,8 @@ def mode_initial_state(model: NonlinearModel, mode, amplitude: float) -> np.ndar
 def linear_release(model: NonlinearModel, t, **pert: float) -> dict[str, np.ndarray]:
     """The linear model's free response from a disturbed trim (:func:`control.initial_response`).
 
-    The longitudinal model and the lateral model with the heading
-    (:func:`flightdyn.linear.longitudinal`, :func:`flightdyn.linear.lateral`
-    with ``heading=True``) of the trimmed aircraft ``trim.data_at_trim``,
-    started from the perturbations given.  A model whose initial state is
-    zero stays at zero and is not evaluated.
+    :func:`flightdyn.linear.longitudinal` and :func:`flightdyn.linear.lateral` (``heading=True``)
+    of ``trim.data_at_trim``; a set whose initial state is zero stays zero.
 
     Parameters
     ----------
@@ -644,6 +619,11 @@ def linear_release(model: NonlinearModel, t, **pert: float) -> dict[str, np.ndar
     -------
     dict
         Name -> array over ``t``, for every name in :data:`PERTURBATIONS`.
+
+    Raises
+    ------
+    KeyError
+        For a name not in :data:`PERTURBATIONS`.
     """
     import control
 
@@ -680,9 +660,7 @@ class Release:
     linear : dict[str, numpy.ndarray]
         The linear model's perturbations over ``t`` (:func:`linear_release`).
     linear_states : numpy.ndarray
-        ``linear`` as 12-state histories, shape ``(12, len(t))``
-        (:func:`states_from_perturbations`: the position is the linear
-        airplane's velocity carried through the exact kinematics).
+        ``linear`` as 12-state histories, shape ``(12, len(t))`` (:func:`states_from_perturbations`).
     """
 
     t: np.ndarray
@@ -698,10 +676,8 @@ class Release:
 def release(model: NonlinearModel, t, **pert: float) -> Release:
     """Release the airplane from trim with the given perturbations; fly both models.
 
-    The nonlinear model starts at :func:`from_perturbations` of ``pert``
-    and is integrated with :func:`simulate` (default tolerances, output at
-    ``t``); the linear model starts from the same perturbations
-    (:func:`linear_release`).  Controls stay at their trim settings.
+    :func:`simulate` (default tolerances) from :func:`from_perturbations` of ``pert``, and
+    :func:`linear_release`; controls stay at trim.
 
     Parameters
     ----------
@@ -709,8 +685,7 @@ def release(model: NonlinearModel, t, **pert: float) -> Release:
     t : array_like
         Output times, s, from 0, increasing.
     **pert : float
-        Initial perturbations (:data:`PERTURBATIONS`, SI), e.g.
-        ``phi=math.radians(30)`` for a release in a 30° bank.
+        Initial perturbations (:data:`PERTURBATIONS`, SI).
 
     Returns
     -------

@@ -188,3 +188,23 @@ def test_density_choice_is_checked(b747):
         nl.NonlinearModel(b747, density="exponential")
     with pytest.raises(ValueError, match="needs aerodynamics='coefficients'"):
         nl.NonlinearModel(b747, aerodynamics="derivatives", density="isa")
+
+
+def test_the_perturbations_are_about_the_trim_given():
+    """A trim_point at another speed sets U1: at the trim itself every perturbation is zero."""
+    import numpy as np
+
+    from flightdyn.equilibrium import trim
+    from flightdyn.nonlinear import NonlinearModel
+
+    ac = fd.load("b747-200-cruise")
+    t = trim(ac, speed=ac.V * 1.05, surface="de")
+    model = NonlinearModel(ac, trim_point=t)
+    assert model.U1 == t.speed
+    x = model.trim.state
+    assert max(abs(float(v)) for v in nl.to_perturbations(model, x).values()) < 1e-9 * ac.V
+    with pytest.raises(ValueError, match="not the trim_point's speed"):
+        NonlinearModel(ac, trim_point=t, speed=ac.V)
+    with pytest.raises(ValueError, match="speed is for aerodynamics='coefficients'"):
+        NonlinearModel(ac, aerodynamics="derivatives", speed=ac.V * 1.05)
+    assert np.isfinite(NonlinearModel(ac, aerodynamics="derivatives").U1)
