@@ -1,41 +1,22 @@
-"""The thesis's Appendix C in SymPy: from Newton–Euler to the state-space form.
+"""The linearised equations of motion derived in SymPy, from Newton–Euler to the state-space form.
 
-Each step of the derivation is a function that takes the previous step's
-result and returns SymPy equations (``sympy.Eq``, unevaluated) that the
-book's chapters display and the next step consumes:
+Each step after the first takes the previous step's ``Step``; steps 1 to 5 return a ``Step`` of
+unevaluated ``sympy.Eq``, step 6 a dict:
 
-1. :func:`newton_euler`: the rigid-body equations in vector form,
-   :math:`m(\\dot{\\mathbf V} + \\boldsymbol\\omega\\times\\mathbf V) = \\mathbf F`
-   and :math:`\\mathbf I\\dot{\\boldsymbol\\omega} + \\boldsymbol\\omega\\times
-   (\\mathbf I\\boldsymbol\\omega) = \\mathbf M` for a symmetric airplane
-   (:math:`I_{xy} = I_{yz} = 0`), gravity resolved in body axes through the
-   Euler angles, and the Euler-angle kinematics; written out as scalar
-   equations and solved for the rates.
-2. :func:`perturb`: every variable written as steady value plus perturbation.
-3. :func:`small_angle`: :math:`\\cos\\varphi\\approx 1`,
-   :math:`\\sin\\varphi\\approx\\varphi`, :math:`\\tan\\varphi\\approx\\varphi`
-   for the perturbation angles.
-4. :func:`linearise`: every perturbation multiplied by a bookkeeping parameter
-   :math:`\\varepsilon`; the :math:`\\varepsilon^0` part is the steady state
-   (removed), the :math:`\\varepsilon^1` part is kept, higher powers dropped.
-5. :func:`wings_level`: straight, wings-level steady flight
-   (:math:`V_s = \\phi_s = P_s = Q_s = R_s = 0`, steady Euler rates zero), then
-   stability axes (:math:`W_s = 0`).
-6. :func:`state_space`: the perturbed forces and moments replaced by the
-   dimensional derivatives of Appendix B, :math:`w = U_s\\alpha`,
-   :math:`v = U_s\\beta`, and the equations put in the form
-   :math:`E\\dot x = A'x + B'u`, :math:`\\dot x = Ax + Bu`.
+1. :func:`newton_euler`: the rigid-body equations in body axes (:math:`I_{xy} = I_{yz} = 0`),
+   with the Euler-angle kinematics, solved for the rates;
+2. :func:`perturb`: every variable as steady value plus perturbation;
+3. :func:`small_angle`: :math:`\\cos\\varphi\\approx 1`, :math:`\\sin\\varphi\\approx\\varphi`,
+   :math:`\\tan\\varphi\\approx\\varphi` for the perturbation angles;
+4. :func:`linearise`: the first-order part in the perturbations;
+5. ``wings_level``, ``stability_axes``: straight, wings-level steady flight, :math:`W_s = 0`;
+6. :func:`state_space`: forces and moments by the dimensional derivatives, :math:`w = U_s\\alpha`,
+   :math:`v = U_s\\beta`; :math:`E\\dot x = A'x + B'u` and :math:`\\dot x = Ax + Bu`.
 
-:func:`derive` runs all the steps (cached) and :func:`evaluate` puts the
-numbers of an :class:`~flightdyn.aircraft.Aircraft` into any of the results.
-The step-1 equations are also the simulator's (:mod:`flightdyn.rigidbody`
-compiles them): :class:`flightdyn.nonlinear.NonlinearModel` with
-``aerodynamics="derivatives"`` and its ``linearize()`` give an independent
-numerical check of the whole derivation, the Jacobian of the step-1
-equations at the steady state.
-
-All symbols are in :data:`SYMBOLS`; the dimensional derivatives, by their
-:mod:`flightdyn.derivatives` key, in :data:`DERIVATIVE_SYMBOLS`.
+:func:`derive` runs all the steps (cached); :func:`evaluate` puts the numbers of an
+:class:`~flightdyn.aircraft.Aircraft` into any result.  :mod:`flightdyn.rigidbody` compiles the
+step-1 equations for the nonlinear model.  All symbols are in :data:`SYMBOLS`; the dimensional
+derivatives, by their :mod:`flightdyn.derivatives` key, in :data:`DERIVATIVE_SYMBOLS`.
 """
 
 from __future__ import annotations
@@ -86,9 +67,21 @@ def _sym(name: str, **assumptions) -> sp.Symbol:
     return sp.Symbol(name, real=True, **assumptions)
 
 
-# --------------------------------------------------------------------------
+def _tex(name: str) -> str:
+    """``name`` in LaTeX: a Greek name (``phi``, ``Theta``) with its backslash."""
+    return "\\" + name if len(name) > 1 else name
+
+
+def _force_tex(f: str) -> str:
+    """A force (``X``) as itself, a moment (``L``) in calligraphic type."""
+    return f if f in "XYZ" else rf"\mathcal{{{f}}}"
+
+
 # Symbols
-# --------------------------------------------------------------------------
+#: The perturbation velocities, rates and angles, by their ``SYMBOLS`` names.
+_MOTION = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
+
+
 def _make_symbols() -> SimpleNamespace:
     s = SimpleNamespace()
     s.m, s.g = _sym("m", positive=True), _sym("g", positive=True)
@@ -99,36 +92,25 @@ def _make_symbols() -> SimpleNamespace:
     # total motion variables and their rates
     s.U, s.V, s.W, s.P, s.Q, s.R = (_sym(n) for n in "UVWPQR")
     s.Phi, s.Theta, s.Psi = _sym("Phi"), _sym("Theta"), _sym("Psi")
-    for n in ("U", "V", "W", "P", "Q", "R"):
-        setattr(s, n + "dot", _sym(rf"\dot{{{n}}}"))
-    for n in ("Phi", "Theta", "Psi"):
-        setattr(s, n + "dot", _sym(rf"\dot{{\{n}}}"))
+    for n in ("U", "V", "W", "P", "Q", "R", "Phi", "Theta", "Psi"):
+        setattr(s, n + "dot", _sym(rf"\dot{{{_tex(n)}}}"))
     # total forces and moments, aerodynamic (A) and thrust (T)
-    for f in "XYZ":
+    for f in "XYZLMN":
         for k in "AT":
-            setattr(s, f + k, _sym(f"{f}_{k}"))
-    for f in "LMN":
-        for k in "AT":
-            setattr(s, f + k, _sym(rf"\mathcal{{{f}}}_{k}"))
+            setattr(s, f + k, _sym(f"{_force_tex(f)}_{k}"))
     # steady values
     for n in ("U", "V", "W", "P", "Q", "R"):
         setattr(s, n + "s", _sym(f"{n}_s"))
     for n in ("phi", "theta", "psi"):
         setattr(s, n + "s", _sym(f"{n}_s"))
         setattr(s, n + "dots", _sym(rf"\dot{{\{n}}}_s"))
-    for f in "XYZ":
+    for f in "XYZLMN":
         for k in "AT":
-            setattr(s, f + k + "s", _sym(f"({f}_{{{k}}})_s"))
-    for f in "LMN":
-        for k in "AT":
-            setattr(s, f + k + "s", _sym(rf"(\mathcal{{{f}}}_{{{k}}})_s"))
+            setattr(s, f + k + "s", _sym(f"({_force_tex(f)}_{{{k}}})_s"))
     # perturbations
-    for n in ("u", "v", "w", "p", "q", "r"):
+    for n in _MOTION:
         setattr(s, n, _sym(n))
-        setattr(s, n + "dot", _sym(rf"\dot{{{n}}}"))
-    for n in ("phi", "theta", "psi"):
-        setattr(s, n, _sym(n))
-        setattr(s, n + "dot", _sym(rf"\dot{{\{n}}}"))
+        setattr(s, n + "dot", _sym(rf"\dot{{{_tex(n)}}}"))
     for f in "xyzlmn":
         for k in "AT":
             setattr(s, f + k, _sym(f"{f}_{k}"))
@@ -149,23 +131,21 @@ def _make_symbols() -> SimpleNamespace:
 SYMBOLS = _make_symbols()
 _S = SYMBOLS
 
-#: The dimensional derivatives of Appendix B as symbols, keyed as in
-#: :data:`flightdyn.derivatives.UNITS` (``"Zalphadot"`` -> :math:`Z_{\dot\alpha}`); their
-#: names are the LaTeX of :func:`flightdyn.notation.derivative_latex`.
+#: The dimensional derivatives as symbols, keyed as in :data:`flightdyn.derivatives.UNITS`
+#: (``"Zalphadot"`` -> :math:`Z_{\dot\alpha}`, named by :func:`flightdyn.notation.derivative_latex`).
 DERIVATIVE_SYMBOLS: Mapping[str, sp.Symbol] = {key: _sym(derivative_latex(key)) for key in UNITS}
 _D = DERIVATIVE_SYMBOLS
 
 #: Perturbation variables (the quantities multiplied by epsilon in step 4).
 PERTURBATIONS = tuple(
-    [getattr(_S, n) for n in ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")]
-    + [getattr(_S, n + "dot") for n in ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")]
+    [getattr(_S, n) for n in _MOTION]
+    + [getattr(_S, n + "dot") for n in _MOTION]
     + [getattr(_S, f + k) for f in "xyzlmn" for k in "AT"]
     + [_S.alpha, _S.beta, _S.alphadot, _S.betadot, _S.de, _S.ih, _S.da, _S.dr, _S.dVTAS, _S.varphi]
 )
 
-#: Equation keys: Newton–Euler forms, inverse kinematics, and the solved forms.
+#: Equation keys: the Newton–Euler forms and the solved forms.
 NEWTON_KEYS = ("X", "Y", "Z", "L", "M", "N")
-INVERSE_KINEMATIC_KEYS = ("p", "q", "r")
 SOLVED_KEYS = ("Udot", "Vdot", "Wdot", "Pdot", "Qdot", "Rdot", "Phidot", "Thetadot", "Psidot")
 
 
@@ -182,13 +162,11 @@ class Step:
     name : str
         Short identifier (``"newton_euler"``, ``"perturbed"``, ...).
     equations : dict
-        Key -> ``sympy.Eq``.  Keys ``"X", "Y", "Z"`` (force equations),
-        ``"L", "M", "N"`` (moment equations), ``"p", "q", "r"`` (body rates in
-        terms of the Euler-angle rates) and the solved forms ``"Udot"`` ...
+        Key -> ``sympy.Eq``: ``"X", "Y", "Z"`` (forces), ``"L", "M", "N"`` (moments), ``"p", "q",
+        "r"`` (body rates from the Euler-angle rates) and the solved forms ``"Udot"`` ...
         ``"Psidot"``, where present.
     steady : dict
-        For the linearisation step, the equations the steady state satisfies
-        (the epsilon**0 part), by the same keys; empty otherwise.
+        From step 4 on, the equations the steady state satisfies, by the same keys; else empty.
     extra : dict
         Anything else the step produced (vectors, substitution tables).
     """
@@ -206,9 +184,7 @@ class Step:
         return Step(name, {k: _eq(func(e.lhs), func(e.rhs)) for k, e in self.equations.items()})
 
 
-# --------------------------------------------------------------------------
 # Step 1: Newton–Euler
-# --------------------------------------------------------------------------
 def _rot1(a):
     c, s = sp.cos(a), sp.sin(a)
     return sp.Matrix([[1, 0, 0], [0, c, s], [0, -s, c]])
@@ -231,26 +207,12 @@ def newton_euler() -> Step:
     Returns
     -------
     Step
-        ``equations`` holds the force equations ``X, Y, Z`` in the form
-        :math:`m(\\dot U + QW - RV) = X_A + X_T - mg\\sin\\Theta`, the moment
-        equations ``L, M, N`` in the form :math:`I_{xx}\\dot P - I_{xz}\\dot R
-        + \\dots = \\mathcal L_A + \\mathcal L_T`, the body rates in terms of
-        the Euler-angle rates ``p, q, r`` (:math:`P = \\dot\\Phi -
-        \\dot\\Psi\\sin\\Theta`, ...) and all of them solved for the rates,
-        ``Udot`` ... ``Psidot``.  ``extra`` holds the vectors and matrices:
-        ``velocity, omega, inertia, gravity, force, moment, kinematic``, and
-        ``earth_velocity``: the body velocity resolved in the earth axes
-        (north, east, down), the equations that carry the position.
-
-    Notes
-    -----
-    Gravity :math:`(0, 0, g)` in the Earth axes is resolved in the body axes
-    by the rotations :math:`R_1(\\Phi) R_2(\\Theta) R_3(\\Psi)`.  The body
-    rates are the sum of the three Euler rates, each about its own
-    intermediate axis; inverting that relation gives the Euler-rate
-    equations.  With :math:`I_{xy} = I_{yz} = 0` the pitching equation stands
-    alone and the rolling and yawing equations are a 2x2 system in
-    :math:`\\dot P, \\dot R`, solved by Cramer's rule.
+        ``equations``: ``X, Y, Z`` as :math:`m(\\dot U + QW - RV) = X_A + X_T - mg\\sin\\Theta`, ...;
+        ``L, M, N`` as :math:`I_{xx}\\dot P - I_{xz}\\dot R + \\dots = \\mathcal L_A + \\mathcal L_T`, ...;
+        ``p, q, r`` as :math:`P = \\dot\\Phi - \\dot\\Psi\\sin\\Theta`, ...; and ``Udot`` ...
+        ``Psidot`` solved for the rates.  ``extra``: ``velocity, omega, inertia, gravity, force,
+        moment, kinematic, kinematic_inverse`` and ``earth_velocity`` (the body velocity in earth
+        axes, north, east, down).  Earth to body axes is :math:`R_1(\\Phi) R_2(\\Theta) R_3(\\Psi)`.
     """
     s = _S
     vel = sp.Matrix([s.U, s.V, s.W])
@@ -273,7 +235,7 @@ def newton_euler() -> Step:
     for i, k in enumerate("LMN"):
         eqs[k] = _eq(sp.collect(sp.expand(rot_lhs[i]), [s.Pdot, s.Qdot, s.Rdot]), moment[i])
 
-    # Body rates from the Euler-angle rates, and the inverse.
+    # body rates from the Euler-angle rates, and the inverse
     eul = sp.Matrix([s.Phidot, s.Thetadot, s.Psidot])
     om_euler = (
         sp.Matrix([s.Phidot, 0, 0])
@@ -283,7 +245,7 @@ def newton_euler() -> Step:
     for i, k in enumerate("pqr"):
         eqs[k] = _eq(om[i], om_euler[i])
     kin = om_euler.jacobian(eul)
-    # Inverse by the adjugate; sin/cos of Theta written as tan, as printed.
+    # inverse by the adjugate; sin/cos of Theta written as tan
     det = sp.trigsimp(kin.det())
     kin_inv = (kin.adjugate() / det).applyfunc(
         lambda e: sp.trigsimp(e).subs(sp.sin(s.Theta), sp.tan(s.Theta) * sp.cos(s.Theta))
@@ -294,15 +256,12 @@ def newton_euler() -> Step:
     for i, k in enumerate(("Udot", "Vdot", "Wdot")):
         solved[k] = _eq(veldot[i], force[i] / s.m + gravity[i] - om.cross(vel)[i])
     rhs = moment - gyro
-    solved["Qdot"] = _eq(s.Qdot, rhs[1] / s.Iyy)
     block = sp.Matrix([[s.Ixx, -s.Ixz], [-s.Ixz, s.Izz]])
     det = sp.expand(block.det())
-    adj = block.adjugate()
-    lr = sp.Matrix([rhs[0], rhs[2]])
-    for row, k in ((0, "Pdot"), (1, "Rdot")):
-        solved[k] = _eq(getattr(s, k[:-3] + "dot"), sp.Mul(sp.Pow(det, -1), (adj * lr)[row], evaluate=False))
-    # Keep the printed order: Pdot, Qdot, Rdot
-    solved = {k: solved[k] for k in ("Udot", "Vdot", "Wdot", "Pdot", "Qdot", "Rdot")}
+    lr = block.adjugate() * sp.Matrix([rhs[0], rhs[2]])
+    solved["Pdot"] = _eq(s.Pdot, sp.Mul(sp.Pow(det, -1), lr[0], evaluate=False))
+    solved["Qdot"] = _eq(s.Qdot, rhs[1] / s.Iyy)
+    solved["Rdot"] = _eq(s.Rdot, sp.Mul(sp.Pow(det, -1), lr[1], evaluate=False))
     euler_rates = kin_inv * om
     for i, k in enumerate(("Phidot", "Thetadot", "Psidot")):
         solved[k] = _eq(eul[i], sp.expand(euler_rates[i]))
@@ -321,17 +280,12 @@ def newton_euler() -> Step:
     return Step("newton_euler", eqs, extra=extra)
 
 
-# --------------------------------------------------------------------------
 # Step 2: steady + perturbed
-# --------------------------------------------------------------------------
 def perturbation_substitutions() -> dict:
-    """The substitutions of step 2: total = steady + perturbation.
+    """The substitutions of step 2, total = steady + perturbation.
 
-    The body-axis velocities and rates of a steady state are constant, so
-    their rates are the perturbations' rates (:math:`\\dot U = \\dot u`); the
-    Euler angles of a steady state may change at a constant rate (a steady
-    turn has :math:`\\dot\\psi_s \\ne 0`), so :math:`\\dot\\Phi = \\dot\\phi_s +
-    \\dot\\phi`.
+    Velocities and rates: :math:`U = U_s + u`, :math:`\\dot U = \\dot u`; Euler angles:
+    :math:`\\Phi = \\phi_s + \\phi`, :math:`\\dot\\Phi = \\dot\\phi_s + \\dot\\phi`; forces and moments likewise.
     """
     s = _S
     sub = {}
@@ -354,9 +308,7 @@ def perturb(step: Step) -> Step:
     return replace(out, extra={"substitutions": sub})
 
 
-# --------------------------------------------------------------------------
 # Step 3: small angles
-# --------------------------------------------------------------------------
 _ANGLES = (_S.phi, _S.theta, _S.psi, _S.varphi, _S.alpha, _S.beta)
 
 
@@ -394,39 +346,12 @@ def small_angle(step: Step) -> Step:
     return replace(out, extra={"identities": identities})
 
 
-# --------------------------------------------------------------------------
 # Step 4: linearisation with a bookkeeping parameter
-# --------------------------------------------------------------------------
 _EPS_SUB = {x: _S.eps * x for x in PERTURBATIONS}
 
 #: Variables by which linear equations are collected for display.
-_COLLECT = [
-    _S.udot,
-    _S.vdot,
-    _S.wdot,
-    _S.pdot,
-    _S.qdot,
-    _S.rdot,
-    _S.phidot,
-    _S.thetadot,
-    _S.psidot,
-    _S.alphadot,
-    _S.betadot,
-    _S.u,
-    _S.v,
-    _S.w,
-    _S.p,
-    _S.q,
-    _S.r,
-    _S.phi,
-    _S.theta,
-    _S.psi,
-    _S.alpha,
-    _S.beta,
-    _S.de,
-    _S.ih,
-    _S.da,
-    _S.dr,
+_COLLECT = [getattr(_S, n + "dot") for n in (*_MOTION, "alpha", "beta")] + [
+    getattr(_S, n) for n in (*_MOTION, "alpha", "beta", "de", "ih", "da", "dr")
 ]
 
 
@@ -452,14 +377,8 @@ def linearise_expr(expr: sp.Expr, order: int = 1) -> sp.Expr:
 
 
 def linearise(step: Step) -> Step:
-    """Step 4: keep the first-order part of every equation.
-
-    The epsilon**0 part of each equation is the equation the steady state
-    satisfies (``steady``); it holds by definition of the steady state and is
-    removed.  The epsilon**1 part (``equations``) is linear in the
-    perturbations; the products of perturbations are epsilon**2 and higher and
-    are dropped.
-    """
+    """Step 4: the first-order part of every equation (``equations``); the zeroth-order part,
+    which the steady state satisfies, goes to ``steady``."""
     eqs, steady = {}, {}
     for k, e in step.equations.items():
         steady[k] = _eq(linearise_expr(e.lhs, 0), linearise_expr(e.rhs, 0))
@@ -467,9 +386,7 @@ def linearise(step: Step) -> Step:
     return Step("linear", eqs, steady=steady)
 
 
-# --------------------------------------------------------------------------
 # Step 5: wings-level straight flight, stability axes
-# --------------------------------------------------------------------------
 #: Straight, wings-level steady flight.
 WINGS_LEVEL = {_S.Vs: 0, _S.phis: 0, _S.Ps: 0, _S.Qs: 0, _S.Rs: 0, _S.phidots: 0, _S.thetadots: 0, _S.psidots: 0}
 #: Stability axes: x along the steady velocity.
@@ -479,56 +396,32 @@ LONGITUDINAL_VARIABLES = frozenset(
     [_S.u, _S.w, _S.q, _S.theta, _S.udot, _S.wdot, _S.qdot, _S.thetadot, _S.xA, _S.xT, _S.zA, _S.zT, _S.mA, _S.mT]
 )
 LATERAL_VARIABLES = frozenset(
-    [
-        _S.v,
-        _S.p,
-        _S.r,
-        _S.phi,
-        _S.psi,
-        _S.vdot,
-        _S.pdot,
-        _S.rdot,
-        _S.phidot,
-        _S.psidot,
-        _S.yA,
-        _S.yT,
-        _S.lA,
-        _S.lT,
-        _S.nA,
-        _S.nT,
-    ]
+    getattr(_S, n) for n in "v p r phi psi vdot pdot rdot phidot psidot yA yT lA lT nA nT".split()
 )
+
+
+def _substituted(step: Step, sub: dict, name: str) -> Step:
+    """``step`` with ``sub`` in every equation (tidied) and every steady equation."""
+    out = step.map(lambda e: _tidy(e.xreplace(sub)), name)
+    return replace(out, steady={k: _eq(e.lhs.xreplace(sub), e.rhs.xreplace(sub)) for k, e in step.steady.items()})
 
 
 def wings_level(step: Step) -> Step:
     """Step 5a: straight, wings-level steady flight (``WINGS_LEVEL``)."""
-    out = step.map(lambda e: _tidy(e.xreplace(WINGS_LEVEL)), "wings_level")
-    return replace(
-        out, steady={k: _eq(e.lhs.xreplace(WINGS_LEVEL), e.rhs.xreplace(WINGS_LEVEL)) for k, e in step.steady.items()}
-    )
+    return _substituted(step, WINGS_LEVEL, "wings_level")
 
 
 def stability_axes(step: Step) -> Step:
     """Step 5b: stability axes, :math:`W_s = 0` (``STABILITY_AXES``)."""
-    out = step.map(lambda e: _tidy(e.xreplace(STABILITY_AXES)), "stability_axes")
-    return replace(
-        out,
-        steady={k: _eq(e.lhs.xreplace(STABILITY_AXES), e.rhs.xreplace(STABILITY_AXES)) for k, e in step.steady.items()},
-    )
+    return _substituted(step, STABILITY_AXES, "stability_axes")
 
 
-# --------------------------------------------------------------------------
 # Step 6: dimensional derivatives and the state-space form
-# --------------------------------------------------------------------------
 def wind_axes() -> dict:
-    """Linearised velocity components in terms of speed, α and β.
+    """Linearised stability-axis velocity components in terms of speed, α and β.
 
-    In stability axes the steady velocity is :math:`((V_{TAS})_s, 0, 0)`.
-    The velocity :math:`V_{TAS}(\\cos\\alpha\\cos\\beta, \\sin\\beta,
-    \\sin\\alpha\\cos\\beta)` with :math:`V_{TAS} = (V_{TAS})_s + \\Delta
-    V_{TAS}`, linearised, gives the returned ``{"u", "v", "w", "U_s"}``
-    equations: :math:`u = \\Delta V_{TAS}`, :math:`v = (V_{TAS})_s\\beta`,
-    :math:`w = (V_{TAS})_s\\alpha`, :math:`U_s = (V_{TAS})_s`.
+    Returns the equations ``{"U_s", "u", "v", "w"}``: :math:`U_s = (V_{TAS})_s`,
+    :math:`u = \\Delta V_{TAS}`, :math:`v = (V_{TAS})_s\\beta`, :math:`w = (V_{TAS})_s\\alpha`.
     """
     s = _S
     vt = s.VTASs + s.dVTAS
@@ -544,28 +437,25 @@ def wind_axes() -> dict:
 
 
 def force_model() -> dict:
-    """The perturbed forces and moments in terms of Appendix B's derivatives.
+    """Perturbation symbol -> its expression in the dimensional derivatives.
 
-    The force derivatives are divided by the mass, the moment derivatives by
-    the stability-axis moment of inertia of their axis (Roskam's
-    convention), so :math:`x_A = m(X_u u + X_\\alpha\\alpha + \\dots)` and
-    :math:`l_A = I_{xx}(L_\\beta\\beta + \\dots)`.  The thrust terms are
-    :math:`x_T = mX_{T_u}u`, :math:`m_T = I_{yy}(M_{T_u}u + M_{T_\\alpha}\\alpha)`
-    and :math:`n_T = I_{zz}N_{T_\\beta}\\beta`; the other thrust perturbations
-    are zero.
+    Force derivatives are per unit mass, moment derivatives per unit inertia of their axis:
+    :math:`x_A = m(X_u u + X_\\alpha\\alpha + \\dots)`, :math:`l_A = I_{xx}(L_\\beta\\beta + \\dots)`;
+    :math:`x_T = mX_{T_u}u`, :math:`m_T = I_{yy}(M_{T_u}u + M_{T_\\alpha}\\alpha)`,
+    :math:`n_T = I_{zz}N_{T_\\beta}\\beta`, the other thrust terms zero.
     """
     s, d = _S, _D
 
     def lin(prefix, terms):
-        return sp.Add(*[d[prefix + key] * var for key, var in terms])
+        """The derivatives ``prefix + key`` that the data have, times their variables."""
+        return sp.Add(*[d[prefix + key] * getattr(s, key) for key in terms if prefix + key in d])
 
-    lon = [("u", s.u), ("alpha", s.alpha), ("alphadot", s.alphadot), ("q", s.q), ("de", s.de), ("ih", s.ih)]
-    lat = [("beta", s.beta), ("p", s.p), ("r", s.r), ("da", s.da), ("dr", s.dr)]
-    have = set(d)
-    model = {
-        s.xA: s.m * lin("X", [t for t in lon if "X" + t[0] in have]),
-        s.zA: s.m * lin("Z", [t for t in lon if "Z" + t[0] in have]),
-        s.mA: s.Iyy * lin("M", [t for t in lon if "M" + t[0] in have]),
+    lon = ("u", "alpha", "alphadot", "q", "de", "ih")
+    lat = ("beta", "p", "r", "da", "dr")
+    return {
+        s.xA: s.m * lin("X", lon),
+        s.zA: s.m * lin("Z", lon),
+        s.mA: s.Iyy * lin("M", lon),
         s.xT: s.m * d["XTu"] * s.u,
         s.zT: sp.Integer(0),
         s.mT: s.Iyy * (d["MTu"] * s.u + d["MTalpha"] * s.alpha),
@@ -576,7 +466,6 @@ def force_model() -> dict:
         s.lT: sp.Integer(0),
         s.nT: s.Izz * d["NTbeta"] * s.beta,
     }
-    return model
 
 
 @dataclass(frozen=True)
@@ -616,8 +505,7 @@ class StateSpaceForm:
         return tuple(_RATE[x] for x in self.states)
 
     def drop(self, state: str) -> StateSpaceForm:
-        """The same model without one state that no other state depends on
-        (for example the heading ``"psi"``)."""
+        """The same model without ``state`` (e.g. ``"psi"``); ``ValueError`` if another state depends on it."""
         i = self.state_names.index(state)
         keep = [k for k in range(len(self.states)) if k != i]
         if any(self.A[k, i] != 0 for k in keep):
@@ -687,8 +575,8 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     Returns
     -------
     StateSpaceForm
-        :math:`E` is the Jacobian of ``lhs - rhs`` by the rates, :math:`A'` and
-        :math:`B'` minus its Jacobians by the states and inputs.
+        :math:`E` is the Jacobian of ``lhs - rhs`` by the rates, :math:`A'` and :math:`B'` minus its
+        Jacobians by the states and inputs.  ``AssertionError`` if the equations are not linear.
     """
     tidy = tidy or _grouped
     rates = [_RATE[x] for x in states]
@@ -702,20 +590,8 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     Einv = E.inv()
     A = (Einv * Ap).applyfunc(tidy)
     B = (Einv * Bp).applyfunc(tidy)
-    im = sp.ImmutableMatrix
-    return StateSpaceForm(
-        name,
-        equations,
-        tuple(states),
-        tuple(inputs),
-        tuple(state_names),
-        tuple(input_names),
-        im(E),
-        im(Ap),
-        im(Bp),
-        im(A),
-        im(B),
-    )
+    matrices = map(sp.ImmutableMatrix, (E, Ap, Bp, A, B))
+    return StateSpaceForm(name, equations, *map(tuple, (states, inputs, state_names, input_names)), *matrices)
 
 
 def state_space(step: Step) -> dict:
@@ -729,65 +605,46 @@ def state_space(step: Step) -> dict:
     Returns
     -------
     dict
-        ``"equations"``: the scalar equations with the derivatives (force
-        equations divided by :math:`m`, moment equations by the inertia of
-        their axis, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`,
-        kinematics solved for the Euler rates); ``"longitudinal"``,
-        ``"lateral"``: :class:`StateSpaceForm` (the lateral one with the
-        heading ψ; ``.drop("psi")`` removes it); ``"substitutions"``.
+        ``"equations"``: the scalar equations (forces divided by :math:`m`, moments by the inertia of
+        their axis, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`, kinematics solved for
+        the Euler rates); ``"longitudinal"``, ``"lateral"``: :class:`StateSpaceForm` (the lateral
+        one with the heading ψ); ``"substitutions"``; ``"wind_axes"`` (``wind_axes``).
     """
     s = _S
     wind = wind_axes()
-    sub = dict(force_model())
-    sub.update(
-        {
-            s.w: wind["w"].rhs.subs(s.VTASs, s.Us),
-            s.v: wind["v"].rhs.subs(s.VTASs, s.Us),
-            s.wdot: s.Us * s.alphadot,
-            s.vdot: s.Us * s.betadot,
-        }
-    )
+    sub = {
+        **force_model(),
+        s.w: wind["w"].rhs.subs(s.VTASs, s.Us),
+        s.v: wind["v"].rhs.subs(s.VTASs, s.Us),
+        s.wdot: s.Us * s.alphadot,
+        s.vdot: s.Us * s.betadot,
+    }
     eqs = {}
     norm = {"X": s.m, "Y": s.m, "Z": s.m, "L": s.Ixx, "M": s.Iyy, "N": s.Izz}
+    ixz = {"L": s.A1 * s.Ixx, "N": s.B1 * s.Izz}
     for k in NEWTON_KEYS:
         e = step[k]
         lhs = sp.expand(e.lhs.xreplace(sub) / norm[k])
         rhs = sp.expand(e.rhs.xreplace(sub) / norm[k])
-        if k == "L":
-            lhs, rhs = lhs.subs(s.Ixz, s.A1 * s.Ixx), rhs.subs(s.Ixz, s.A1 * s.Ixx)
-        if k == "N":
-            lhs, rhs = lhs.subs(s.Ixz, s.B1 * s.Izz), rhs.subs(s.Ixz, s.B1 * s.Izz)
-        # motion terms of the left side stay left, force terms right
+        if k in ixz:
+            lhs, rhs = lhs.subs(s.Ixz, ixz[k]), rhs.subs(s.Ixz, ixz[k])
         eqs[k] = _eq(_tidy(lhs), _tidy(rhs))
-    # Kinematics of wings-level flight, solved for the Euler rates.
+    # kinematics solved for the Euler rates
     kin = sp.solve([residual(step[k]) for k in "pqr"], [s.phidot, s.thetadot, s.psidot], dict=True)[0]
     for k, var in (("theta", s.thetadot), ("phi", s.phidot), ("psi", s.psidot)):
         rhs = sp.expand(sp.trigsimp(kin[var]))
         eqs[k] = _eq(var, _tidy(rhs))
-    lon = descriptor_form(
-        "longitudinal",
-        {k: eqs[k] for k in ("X", "Z", "M", "theta")},
-        (s.u, s.alpha, s.q, s.theta),
-        (s.de, s.ih),
-        ("u", "alpha", "q", "theta"),
-        ("de", "ih"),
-        _grouped,
-    )
-    lat = descriptor_form(
-        "lateral",
-        {k: eqs[k] for k in ("Y", "L", "N", "phi", "psi")},
-        (s.beta, s.p, s.r, s.phi, s.psi),
-        (s.da, s.dr),
-        ("beta", "p", "r", "phi", "psi"),
-        ("da", "dr"),
-        _one_fraction,
-    )
+
+    def form(name, keys, states, inputs, tidy):
+        symbols = [tuple(getattr(s, n) for n in names) for names in (states, inputs)]
+        return descriptor_form(name, {k: eqs[k] for k in keys}, *symbols, states, inputs, tidy)
+
+    lon = form("longitudinal", ("X", "Z", "M", "theta"), ("u", "alpha", "q", "theta"), ("de", "ih"), _grouped)
+    lat = form("lateral", ("Y", "L", "N", "phi", "psi"), ("beta", "p", "r", "phi", "psi"), ("da", "dr"), _one_fraction)
     return {"equations": eqs, "longitudinal": lon, "lateral": lat, "substitutions": sub, "wind_axes": wind}
 
 
-# --------------------------------------------------------------------------
 # The whole derivation
-# --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Derivation:
     """The result of :func:`derive`: every step and the two state-space forms.
@@ -801,9 +658,8 @@ class Derivation:
     longitudinal : StateSpaceForm
         States :math:`[u, \\alpha, q, \\theta]`, inputs :math:`[\\delta_e, i_h]`.
     lateral : StateSpaceForm
-        States :math:`[\\beta, p, r, \\phi, \\psi]`, inputs
-        :math:`[\\delta_a, \\delta_r]`; ``lateral.drop("psi")`` is the usual
-        four-state model.
+        States :math:`[\\beta, p, r, \\phi, \\psi]`, inputs :math:`[\\delta_a, \\delta_r]`;
+        ``lateral.drop("psi")`` the four-state model.
     force_model, wind_axes : dict
         The substitutions of step 6.
     """
@@ -822,12 +678,7 @@ class Derivation:
 
     @cached_property
     def direct_linear(self) -> Step:
-        """The first-order part of the perturbed equations *without* the small-angle step.
-
-        Step 4 applied to step 2 directly: equal to ``linear`` (the
-        small-angle approximations are exact to first order).  Computed on
-        first use.
-        """
+        """Step 4 applied to step 2 without step 3 (equal to ``linear``), computed on first use."""
         return linearise(self.perturbed)
 
     @property
@@ -863,20 +714,14 @@ def derive() -> Derivation:
     )
 
 
-# --------------------------------------------------------------------------
 # Comparing equations
-# --------------------------------------------------------------------------
 def residual(eq: sp.Eq) -> sp.Expr:
     """``lhs - rhs`` of an equation."""
     return eq.lhs - eq.rhs
 
 
 def _numerically_nonzero(expr: sp.Expr) -> bool:
-    """True if ``expr`` is clearly non-zero at a few fixed sample points.
-
-    A non-zero value at one point proves the expression is not identically
-    zero; a zero value proves nothing, so the caller goes on symbolically.
-    """
+    """True if ``expr`` is clearly non-zero at one of two fixed sample points (False proves nothing)."""
     syms = sorted(expr.free_symbols, key=lambda x: x.name)
     for k in range(2):
         point = {x: sp.Rational(3 + 2 * k, 7) + sp.Rational(i % 11, 13) for i, x in enumerate(syms)}
@@ -894,9 +739,7 @@ def _numerically_nonzero(expr: sp.Expr) -> bool:
 def is_zero(expr: sp.Expr) -> bool:
     """True if ``expr`` simplifies to zero (rational, then trigonometric).
 
-    A fast numerical test at sample points rules out non-zero expressions
-    first (a non-zero value there is a proof); zero is only ever concluded
-    symbolically.
+    Zero is only concluded symbolically; a numerical test at sample points rules out non-zero first.
     """
     expr = sp.expand(expr)
     if expr == 0:
@@ -913,9 +756,7 @@ def is_zero(expr: sp.Expr) -> bool:
     return sp.simplify(num) == 0
 
 
-# --------------------------------------------------------------------------
 # Dimensions
-# --------------------------------------------------------------------------
 _KG, _M, _SEC = sp.symbols("kg m s", positive=True)
 
 
@@ -938,21 +779,17 @@ def _units() -> dict:
         s.VTASs: speed,
         s.dVTAS: speed,
     }
-    for n in "UVW":
-        u[getattr(s, n)] = u[getattr(s, n + "s")] = u[getattr(s, n.lower())] = speed
-        u[getattr(s, n + "dot")] = u[getattr(s, n.lower() + "dot")] = acc
-    for n in "PQR":
-        u[getattr(s, n)] = u[getattr(s, n + "s")] = u[getattr(s, n.lower())] = rate
-        u[getattr(s, n + "dot")] = u[getattr(s, n.lower() + "dot")] = rate_dot
+    for names, unit, unit_dot in (("UVW", speed, acc), ("PQR", rate, rate_dot)):
+        for n in names:
+            u[getattr(s, n)] = u[getattr(s, n + "s")] = u[getattr(s, n.lower())] = unit
+            u[getattr(s, n + "dot")] = u[getattr(s, n.lower() + "dot")] = unit_dot
     for big, small in (("Phi", "phi"), ("Theta", "theta"), ("Psi", "psi")):
         u[getattr(s, big)] = u[getattr(s, small)] = u[getattr(s, small + "s")] = 1
         u[getattr(s, big + "dot")] = u[getattr(s, small + "dot")] = u[getattr(s, small + "dots")] = rate
-    for f in "XYZ":
-        for k in "AT":
-            u[getattr(s, f + k)] = u[getattr(s, f + k + "s")] = u[getattr(s, f.lower() + k)] = force
-    for f in "LMN":
-        for k in "AT":
-            u[getattr(s, f + k)] = u[getattr(s, f + k + "s")] = u[getattr(s, f.lower() + k)] = moment
+    for names, unit in (("XYZ", force), ("LMN", moment)):
+        for f in names:
+            for k in "AT":
+                u[getattr(s, f + k)] = u[getattr(s, f + k + "s")] = u[getattr(s, f.lower() + k)] = unit
     for x in (s.alpha, s.beta, s.de, s.ih, s.da, s.dr, s.varphi, s.varphis):
         u[x] = 1
     u[s.alphadot] = u[s.betadot] = rate
@@ -996,8 +833,7 @@ def _unit(expr: sp.Expr):
 def unit_of(term: sp.Expr) -> sp.Expr:
     """SI unit of a term, as a monomial in the symbols ``kg, m, s``.
 
-    Functions (sin, cos, tan) of dimensionless arguments count as 1; numbers
-    are dropped; the unit of a sum inside a term is that of its first
+    Numbers and functions (sin, cos, tan) count as 1; a sum inside a term has the unit of its first
     addend (see :func:`dimensionally_consistent`).
     """
     return _unit(term)[0]
@@ -1012,47 +848,36 @@ def term_units(eq: sp.Eq) -> list:
 def dimensionally_consistent(eq: sp.Eq) -> bool:
     """True if every term of the equation has the same SI unit, and so has
     every addend of every sum inside a term (a denominator, say)."""
-    terms = [t for t in sp.Add.make_args(sp.expand(residual(eq))) if t != 0]
-    found = [_unit(t) for t in terms]
+    found = [_unit(t) for t in sp.Add.make_args(sp.expand(residual(eq))) if t != 0]
     if not all(ok for _, ok in found):
         return False
     return len({str(u) for u, _ in found}) <= 1
 
 
-# --------------------------------------------------------------------------
 # Numbers
-# --------------------------------------------------------------------------
 def numeric_values(aircraft: Aircraft) -> dict:
     """Symbol -> float for one aircraft (SI; inertias in stability axes).
 
-    :math:`U_s = (V_{TAS})_s` is the speed ``V``, :math:`\\theta_s` the
-    flight-path angle ``gamma`` (stability axes), :math:`W_s = 0`,
-    :math:`A_1 = I_{xz}/I_{xx}` and :math:`B_1 = I_{xz}/I_{zz}` from the
-    stability-axis inertias; the derivatives from
-    :func:`flightdyn.derivatives.dimensional_derivatives`.
+    :math:`U_s = (V_{TAS})_s = V_{TAS}` the speed ``V``, :math:`\\theta_s` the flight-path angle
+    ``gamma``, :math:`W_s = 0`, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`; the
+    derivatives from :func:`flightdyn.derivatives.dimensional_derivatives`.
     """
     s = _S
     d = dimensional_derivatives(aircraft)
     inertia = stability_inertia(aircraft)
-    vals = {_D[k]: float(v) for k, v in d.items()}
-    vals.update(
-        {
-            s.m: float(aircraft.m),
-            s.g: float(aircraft.g),
-            s.Us: float(aircraft.V),
-            s.VTASs: float(aircraft.V),
-            s.VTAS: float(aircraft.V),
-            s.Ws: 0.0,
-            s.thetas: float(aircraft.theta1),
-            s.Ixx: float(inertia["Ixx"]),
-            s.Iyy: float(inertia["Iyy"]),
-            s.Izz: float(inertia["Izz"]),
-            s.Ixz: float(inertia["Ixz"]),
-            s.A1: float(inertia["Ixz"] / inertia["Ixx"]),
-            s.B1: float(inertia["Ixz"] / inertia["Izz"]),
-        }
-    )
-    return vals
+    return {
+        **{_D[k]: float(v) for k, v in d.items()},
+        s.m: float(aircraft.m),
+        s.g: float(aircraft.g),
+        s.Us: float(aircraft.V),
+        s.VTASs: float(aircraft.V),
+        s.VTAS: float(aircraft.V),
+        s.Ws: 0.0,
+        s.thetas: float(aircraft.theta1),
+        **{getattr(s, k): float(inertia[k]) for k in ("Ixx", "Iyy", "Izz", "Ixz")},
+        s.A1: float(inertia["Ixz"] / inertia["Ixx"]),
+        s.B1: float(inertia["Ixz"] / inertia["Izz"]),
+    }
 
 
 @lru_cache(maxsize=64)
@@ -1072,16 +897,14 @@ def evaluate(obj, aircraft: Aircraft):
     Returns
     -------
     numpy.ndarray, float, SimpleNamespace or dict
-        A matrix gives an array of floats and an expression a float; a
-        :class:`StateSpaceForm` gives a namespace with ``E, A_prime, B_prime,
-        A, B`` (arrays); a :class:`Derivation` gives ``{"longitudinal": ...,
-        "lateral": ...}`` of such namespaces.
+        A matrix gives an array, an expression a float; a :class:`StateSpaceForm` a namespace with
+        arrays ``E, A_prime, B_prime, A, B`` and the names ``states, inputs``; a :class:`Derivation`
+        ``{"longitudinal": ..., "lateral": ...}`` of such namespaces.
 
     Raises
     ------
     ValueError
-        If a symbol has no value (for example a steady rate that only
-        appears before the wings-level step).
+        If a symbol has no value (e.g. a steady rate of the steps before ``wings_level``).
     """
     if isinstance(obj, Derivation):
         return {"longitudinal": evaluate(obj.longitudinal, aircraft), "lateral": evaluate(obj.lateral, aircraft)}
@@ -1093,8 +916,7 @@ def evaluate(obj, aircraft: Aircraft):
         )
     vals = numeric_values(aircraft)
     if isinstance(obj, sp.MatrixBase):
-        mat = sp.ImmutableMatrix(obj)
-        syms, f = _lambdified(mat)
+        syms, f = _lambdified(sp.ImmutableMatrix(obj))
         missing = [x for x in syms if x not in vals]
         if missing:
             raise ValueError(f"no value for {missing}")

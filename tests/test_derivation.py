@@ -198,6 +198,15 @@ def test_every_derived_equation_is_dimensionally_consistent(d):
         assert dv.dimensionally_consistent(e), k
 
 
+def test_the_dimension_check_refuses_what_is_inconsistent():
+    """The checker can fail: a force plus a moment, and the sine of a speed, are refused
+    (sympy.physics.units 1.14 lets both through, so the package keeps its own checker)."""
+    assert not dv.dimensionally_consistent(sp.Eq(S.XA, S.m * S.g + S.LA))
+    assert not dv.dimensionally_consistent(sp.Eq(S.XA, S.m * S.g * sp.sin(S.U)))
+    assert not dv.dimensionally_consistent(sp.Eq(S.Iyy * S.qdot, S.MA / (S.U + S.q)))
+    assert dv.dimensionally_consistent(sp.Eq(S.XA, S.m * S.g * sp.sin(S.theta)))
+
+
 def test_units_of_a_few_terms():
     kg, m, s = sp.symbols("kg m s", positive=True)
     assert dv.unit_of(S.Iyy * S.qdot) == kg * m**2 / s**2
