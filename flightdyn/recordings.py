@@ -1,29 +1,14 @@
 """What the 3-D recordings show: one registry entry per recording, and the motions behind them.
 
-Each recording is a :class:`Scene`: one or more airplanes, each with its
-attitude and position over time in earth axes (north, east, down), and the
-time plots beside them.  :mod:`flightdyn.viz` logs a scene to rerun;
-:func:`still` draws one frame of it with matplotlib, for the printed book and
-for readers without WebGL.
+A recording is a :class:`Scene`: airplanes with their attitude and position over time in earth
+axes (north, east, down), and time plots.  :mod:`flightdyn.viz` logs a scene to rerun;
+:func:`still` draws one frame with matplotlib.
 
-* A **mode** recording starts the linear model on the real part of the
-  mode's eigenvector (:meth:`flightdyn.modes.Mode.initial_state`), scaled so
-  that the largest attitude angle reached during the recording is
-  :data:`PEAK_ATTITUDE_DEG`.  The airplane flies against a faint twin on the
-  steady flight path; its offsets from that path (height, sideways and along
-  the path) are drawn magnified by a stated factor, so that the phugoid's
-  exchange of speed for height and the spiral's drift can be seen.
-* A **response** starts from trim and applies a stated control input.
-* A **comparison** (:func:`comparison_scene`) flies airplanes side by side
-  from given 12-state histories: the nonlinear model and the linear one from
-  the same disturbed trim, two flight conditions, a closed loop and the bare
-  airplane.
-
-:data:`RECORDINGS` holds the modes and control responses, which any airplane
-has (what ``flightdyn animate`` writes); a comparison is built by whoever
-has the histories, with :func:`comparison_scene`.  The time axis of every
-recording is the simulated time in seconds; the long ones are *played*
-faster (:attr:`Recording.speedup`, the viewer's playback speed).
+:data:`RECORDINGS` holds the modes and control responses any airplane has.  A mode starts the
+linear model on the real part of the mode's eigenvector, scaled to :data:`PEAK_ATTITUDE_DEG`, and
+is drawn beside a faint twin on the steady path with its offsets from that path magnified; a
+response starts from trim.  :func:`comparison_scene` builds a scene from given 12-state
+histories.  Times are simulated seconds; :attr:`Recording.speedup` is the playback speed.
 """
 
 from __future__ import annotations
@@ -65,8 +50,7 @@ __all__ = [
 
 #: The largest attitude angle (the magnitude of φ, θ or ψ) reached in a mode recording, deg.
 PEAK_ATTITUDE_DEG = 10.0
-#: Frames per second of *played* time: a recording played at speed-up k is
-#: sampled every k / VIEWER_RATE seconds of simulated time.
+#: Samples per second of played time: at speed-up k, one every k / VIEWER_RATE s of simulated time.
 VIEWER_RATE = 50.0
 
 
@@ -77,11 +61,10 @@ class Recording:
     Attributes
     ----------
     name : str
-        The file name (``NAME.rrd``) and the key of the ``{rerun}`` directive.
+        The registry key and file name (``NAME.rrd``).
     title : str
     kind : str
-        ``"mode"`` or ``"response"`` (a registry's other kinds are its own,
-        e.g. ``"comparison"``).
+        ``"mode"`` or ``"response"`` (another registry may have its own kinds).
     duration : float
         Simulated time, s.
     speedup : float
@@ -95,8 +78,7 @@ class Recording:
     build : callable
         ``build(ac, recording) -> Scene``.
     still_time : float or None
-        The time of the still picture, s, where the automatic choice
-        (:meth:`Scene.frame_of_largest_excursion`) would miss the mode.
+        The time of the still picture, s (None: :meth:`Scene.frame_of_largest_excursion` chooses).
     """
 
     name: str
@@ -147,15 +129,14 @@ class Motion:
         The initial state.
     speedup : float
     scale : float
-        For a mode, the factor that multiplies the real part of the
-        normalised eigenvector to give ``x0`` (1.0 for a response).
+        For a mode, the factor on the real part of the normalised eigenvector that gives ``x0``
+        (1.0 for a response).
     theta1, alpha1 : float
         The steady pitch attitude and angle of attack, rad.
     offsets : numpy.ndarray
-        Shape ``(n, 3)``: the airplane's offset from the steady flight path in
-        earth axes (along the path, sideways, down), m, true size: the linear
-        kinematics :math:`\\dot x = u`, :math:`\\dot y = U_1(\\psi + \\beta)`,
-        :math:`\\dot h = U_1(\\theta - \\alpha)` integrated (trapezoidal rule).
+        Shape ``(n, 3)``: the offset from the steady flight path (along it, sideways, down), m,
+        true size: :math:`u\\cos\\theta_1`, :math:`U_1(\\psi\\cos\\theta_1 + \\beta)` and
+        :math:`-U_1(\\theta - \\alpha)\\cos\\theta_1` integrated (trapezoidal rule).
     mode : Mode or None
         The mode of a mode recording.
     """
@@ -175,12 +156,8 @@ class Motion:
     mode: Mode | None = None
 
     def euler(self) -> np.ndarray:
-        """Euler angles ``(ψ, θ1 + θ, φ)`` over ``t``, rad, shape ``(n, 3)``.
-
-        The angles of the model's body-fixed stability axes relative to earth
-        axes, in the yaw-pitch-roll order (z, y', x'').  A state the model
-        lacks (φ and ψ in longitudinal motion, θ in lateral motion) is zero.
-        """
+        """Euler angles ``(ψ, θ1 + θ, φ)`` over ``t``, rad, shape ``(n, 3)``: body (stability) axes
+        to earth axes, yaw-pitch-roll order; a state the model lacks is zero."""
         zero = np.zeros_like(self.t)
         return np.column_stack(
             [self.states.get("psi", zero), self.theta1 + self.states.get("theta", zero), self.states.get("phi", zero)]
@@ -197,12 +174,9 @@ def _figures_text(mode: Mode) -> str:
     parts = []
     if mode.wn is not None:
         parts += [f"ωn {mode.wn:.3g} rad/s", f"ζ {mode.zeta:.3g}", f"T {mode.period:.3g} s"]
-    if mode.tau is not None:
-        parts.append(f"τ {mode.tau:.3g} s")
-    if mode.t_half is not None:
-        parts.append(f"t½ {mode.t_half:.3g} s")
-    if mode.t_double is not None:
-        parts.append(f"t2 {mode.t_double:.3g} s")
+    for label, value in (("τ", mode.tau), ("t½", mode.t_half), ("t2", mode.t_double)):
+        if value is not None:
+            parts.append(f"{label} {value:.3g} s")
     return ", ".join(parts)
 
 
@@ -264,19 +238,13 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
 
     Notes
     -----
-    A mode starts at ``x0 = k Re(v)`` with ``v`` the eigenvector normalised
-    to the reference state; ``k`` is found from a first response with
-    ``k = 1`` (the model is linear, so the peak scales with ``k``).  For the
-    lateral modes the heading starts at 0.  The responses use
-    :func:`control.initial_response` and :func:`control.forced_response` on
-    :func:`flightdyn.linear.longitudinal` and :func:`flightdyn.linear.lateral` with
-    ``heading=True``.
+    A mode starts at ``x0 = k Re(v)``, ``v`` the eigenvector normalised to the mode's reference
+    state, the heading at 0.  The models are :func:`flightdyn.linear.longitudinal` and
+    :func:`flightdyn.linear.lateral` with ``heading=True``.
     """
     import control
 
-    if name not in RECORDINGS:
-        raise ValueError(f"unknown recording '{name}': expected one of {', '.join(NAMES)}")
-    rec = RECORDINGS[name]
+    rec = _recording(RECORDINGS, name)
     duration, speedup = rec.duration, rec.speedup
     n = int(round(duration * VIEWER_RATE / speedup)) + 1
     t = np.linspace(0.0, duration, n)
@@ -423,14 +391,11 @@ class Scene:
         return 0.5 * (low + high), size
 
     def frame_of_largest_excursion(self) -> int:
-        """Index of the sample the still picture shows: :attr:`still_time` if set, else the
-        sample at which the first drawn airplane is farthest from steady flight.
+        """Index of the sample the still picture shows: that nearest :attr:`still_time` if set.
 
-        The excursion is the product of the largest attitude change from
-        :attr:`steady` and the distance from where the airplane starts (as
-        drawn), each as a fraction of its largest value over the recording, so
-        that both the attitude and the change of path show; the attitude alone
-        if the airplane is drawn in place.
+        Otherwise the largest product, over the first body that is not a twin, of its attitude
+        change from :attr:`steady` and its drawn distance from its start, each normalised to its
+        maximum (the attitude alone if it stays in place).
         """
         if self.still_time is not None:
             return int(np.argmin(np.abs(self.t - self.still_time)))
@@ -546,11 +511,8 @@ def _sampled(t: np.ndarray, speedup: float) -> np.ndarray:
 def comparison_positions(histories: Mapping[str, np.ndarray], follow: str) -> dict[str, np.ndarray]:
     """Positions drawn by :func:`comparison_scene`: earth axes (N, E, D), m, shape ``(n, 3)`` each.
 
-    The frame's origin moves along the ground track of ``histories[follow]``
-    at that airplane's initial altitude: north and east are relative to that
-    airplane's north and east at the same time, down is the drop below its
-    altitude at ``t = 0``.  So the followed airplane shows only its change of
-    height; the others show their true offset from it.
+    North and east are relative to ``histories[follow]`` at the same time; down is the drop
+    below its altitude at ``t = 0``.
     """
     ref = np.asarray(histories[follow], float)
     n0, e0, h0 = ref[9], ref[10], ref[11, 0]
@@ -588,23 +550,20 @@ def comparison_scene(
     Parameters
     ----------
     ac : Aircraft
-        The data set for the drawing (use the trimmed aircraft,
-        ``trim.data_at_trim`` of :class:`flightdyn.nonlinear.NonlinearModel`, whose ``alpha`` is the angle
-        of the fuselage datum above the stability x axis).
+        The data set drawn; its ``alpha`` is the fuselage datum's angle above the stability x axis
+        (e.g. ``trim.data_at_trim`` of :class:`flightdyn.nonlinear.NonlinearModel`).
     t : array_like
         Times, s, from 0, uniformly spaced.
     histories : dict
-        Label -> ``(12, len(t))`` states in the order of
-        :data:`flightdyn.rigidbody.STATES`.  The first airplane is drawn in
-        the drawing's colours, the others in :data:`GHOST` orange.
+        Label -> ``(12, len(t))`` states in the order of :data:`flightdyn.rigidbody.STATES`.
+        The first airplane is drawn in its own colours, the others in :data:`GHOST`.
     name, title, description : str
     speedup : float
-        Playback speed; every k-th sample is kept, k = ``speedup /
-        VIEWER_RATE / Δt`` rounded (at least 1), plus the last one.
+        Playback speed; every k-th sample is kept, k = ``speedup / VIEWER_RATE / Δt`` rounded
+        (at least 1), and the last one.
     follow : str, optional
-        The label whose ground track the frame follows
-        (:func:`comparison_positions`); default ``"linear"`` if present,
-        else the first label.
+        The label the frame follows (:func:`comparison_positions`); default ``"linear"`` if
+        present, else the first label.
     aircraft : dict, optional
         Label -> the data set drawn for that airplane (default ``ac`` for all).
     stations : dict, optional
@@ -618,6 +577,11 @@ def comparison_scene(
     Returns
     -------
     Scene
+
+    Raises
+    ------
+    ValueError
+        If a history is not of shape ``(12, len(t))``.
     """
     t = np.asarray(t, dtype=float)
     labels = list(histories)
@@ -745,19 +709,21 @@ RESPONSES = tuple(k for k, r in RECORDINGS.items() if r.kind == "response")
 
 
 def scene(ac: Aircraft, name: str, registry: Mapping[str, Recording] | None = None) -> Scene:
-    """The scene of a recording of a registry: :data:`RECORDINGS` by default, or another one whose
-    entries build their own scenes (a comparison may load its own data and leave ``ac`` unused).
+    """The scene of recording ``name`` of ``registry`` (default :data:`RECORDINGS`): its ``build(ac, rec)``.
 
     Raises
     ------
     ValueError
         For a name not in the registry, or a mode the aircraft does not have.
     """
-    registry = RECORDINGS if registry is None else registry
+    rec = _recording(RECORDINGS if registry is None else registry, name)
+    return rec.build(ac, rec)
+
+
+def _recording(registry: Mapping[str, Recording], name: str) -> Recording:
     if name not in registry:
         raise ValueError(f"unknown recording '{name}': expected one of {', '.join(registry)}")
-    rec = registry[name]
-    return rec.build(ac, rec)
+    return registry[name]
 
 
 # --------------------------------------------------------------------------
@@ -773,10 +739,13 @@ def still(sc: Scene, path=None, *, index: int | None = None, width: float = 8.0,
         Write a PNG there (and close the figure).
     index : int, optional
         The sample to draw (default :meth:`Scene.frame_of_largest_excursion`).
+    width, height : float
+        Figure size, inches.
 
     Returns
     -------
     matplotlib.figure.Figure or pathlib.Path
+        The figure, or ``path`` when one is given.
     """
     from pathlib import Path
 
@@ -794,7 +763,7 @@ def still(sc: Scene, path=None, *, index: int | None = None, width: float = 8.0,
     ax = fig.add_subplot(projection="3d", computed_zorder=False)
     here = np.array([b.position[k] for b in sc.bodies])
     centre = 0.5 * (here.min(axis=0) + here.max(axis=0))
-    size = 0.5 * float(np.max(here.max(axis=0) - here.min(axis=0))) + 0.45 * max(
+    r = 0.5 * float(np.max(here.max(axis=0) - here.min(axis=0))) + 0.45 * max(
         fuselage_length(sc.bodies[0].aircraft), sc.bodies[0].aircraft.b
     )
     for body in sc.bodies:
@@ -804,7 +773,6 @@ def still(sc: Scene, path=None, *, index: int | None = None, width: float = 8.0,
             ax.plot(tip[:, 0], tip[:, 1], -tip[:, 2], color="0.55", lw=0.8)
         colour = None if body.style == "solid" else (np.asarray(GHOST if body.style == "ghost" else TWIN) / 255.0)
         draw(ax, body.aircraft, rot, body.position[k], alpha=0.35 if body.style == "twin" else 1.0, colour=colour)
-    r = size
     ax.set_xlim(centre[0] - r, centre[0] + r)
     ax.set_ylim(centre[1] - r, centre[1] + r)
     ax.set_zlim(-centre[2] - 0.5 * r, -centre[2] + 0.5 * r)

@@ -1,24 +1,9 @@
 """Rerun recordings: the scenes of :mod:`flightdyn.recordings` logged for rerun's viewer.
 
-Each recording shows the airplane (:mod:`flightdyn.airframe`, to the data's
-scale) in earth axes (north-east-down), with its body axes, a fading trail
-of the nose and wing tips and time plots of the states, in a fixed viewer
-layout (a rerun blueprint).  Time-varying data are sent with
-:func:`rerun.send_columns` on the duration timeline ``time`` (simulated
-seconds); the long motions are played faster (the viewer's playback speed).
-
-Functions
----------
-log
-    A :class:`rerun.RecordingStream` holding one scene, with its blueprint.
-recording
-    The recording of a mode or response (:data:`flightdyn.recordings.RECORDINGS`).
-comparison_recording
-    Airplanes flying given 12-state histories side by side.
-save
-    Write a recording to an ``.rrd`` file.
-show
-    Show a recording, or an ``.rrd`` file, live in a notebook (viewer inlined, no internet).
+A recording shows the airplanes (:mod:`flightdyn.airframe`, to the data's scale) in earth axes
+(north-east-down), a fading trail of the nose and wing tips and time plots, in a fixed viewer
+layout (a rerun blueprint).  Time-varying data are on the duration timeline ``time``, simulated
+seconds; the blueprint's playback speed is the scene's ``speedup``.
 """
 
 from __future__ import annotations
@@ -55,11 +40,7 @@ def _nanoseconds(t: np.ndarray) -> np.ndarray:
 
 
 def _layout(title: str, speedup: float, views: list[tuple[str, str]], band: float, centre, extent: float):
-    """The viewer layout: the 3D view (titled), the time plots ``(origin, name)`` and the About text.
-
-    The 3D view looks at ``centre`` from behind, left and above, ``extent``
-    setting the distance; it shows the last ``band`` seconds (the trail).
-    """
+    """The blueprint: the 3D view (last ``band`` s shown), the time plots ``(origin, name)``, About."""
     import rerun.blueprint as rrb
 
     series = [rrb.TimeSeriesView(origin=origin, name=name) for origin, name in views]
@@ -95,14 +76,8 @@ def _layout(title: str, speedup: float, views: list[tuple[str, str]], band: floa
 
 
 def _log_trail(rec, entity: str, t: np.ndarray, path: np.ndarray, band: float, colour, radii, step: int = 2) -> None:
-    """A fading trail of some points: one segment per ``step`` time steps, in bands.
-
-    ``path`` has shape ``(n, points, 3)`` over ``t``.  Band k shows the
-    segments of k..k+1 band widths (``band``, s of simulated time) ago: it
-    holds the same segments stamped k band widths later, so that the view's
-    sliding time window (one band wide) shows each band in its own, fading
-    colour.  Entities ``ENTITY/k``; ``radii`` has one radius per band.
-    """
+    """A fading trail of ``path`` ``(n, points, 3)``: entity ``ENTITY/k`` holds the segments
+    stamped ``k * band`` s later, in a fainter colour (``radii``: one per band)."""
     import rerun as rr
 
     points = path.shape[1]
@@ -139,18 +114,18 @@ def log(sc: Scene, aircraft_name: str):
     Returns
     -------
     rerun.RecordingStream
-        Application id ``flightdyn-NAME``; its default and active blueprint is
-        the viewer layout.  Save it with :func:`save` or show it with :func:`show`.
+        Application id ``flightdyn-NAME``; its default and active blueprint is the viewer
+        layout.  Write it with ``recording_bytes`` and :func:`write_file`, or show it with
+        :func:`show`.
 
     Notes
     -----
-    Entities: ``world`` (north-east-down, with the earth axes),
-    ``world/LABEL`` (translation and attitude quaternion per sample, body
-    stability axes to earth; the airplane of a mode or response recording is
-    :data:`AIRCRAFT_ENTITY`, its steady-path twin ``world/steady``),
-    ``world/LABEL/airframe`` (the drawing, pitched up by α1),
-    ``world/aircraft/axes`` (body axes of a single airplane),
-    ``world/trail/LABEL/*`` and ``states/VIEW/SERIES`` (scalars).
+    Entities: ``world`` (north-east-down) and ``world/earth_axes``; ``world/LABEL`` (translation
+    and attitude quaternion per sample, body stability axes to earth; a mode or response
+    recording's airplane is :data:`AIRCRAFT_ENTITY`, its twin ``world/steady``);
+    ``world/LABEL/airframe`` (the drawing, pitched up by α1); ``world/LABEL/axes`` (body axes,
+    when only one airplane is drawn solid); ``world/trail/LABEL/*``; ``states/VIEW/SERIES``
+    (scalars); ``about`` (the description).
     """
     import rerun as rr
     from scipy.spatial.transform import Rotation
@@ -278,9 +253,8 @@ def comparison_recording(
 ):
     """Airplanes flying given 12-state histories side by side, as a rerun recording.
 
-    The arguments are those of :func:`flightdyn.recordings.comparison_scene`;
-    e.g. ``histories`` from :meth:`flightdyn.nonlinear.Release.histories`.
-    Entities ``world/LABEL`` (translation and attitude) and
+    The arguments are those of :func:`flightdyn.recordings.comparison_scene`; e.g. ``histories``
+    from :meth:`flightdyn.nonlinear.Release.histories`.  The time plots are, by default,
     ``states/VAR/LABEL`` for VAR in ``phi, theta, psi`` (deg) and ``h`` (m).
     """
     sc = comparison_scene(
@@ -302,11 +276,15 @@ def recording_bytes(rec) -> bytes:
 def write_file(path: str | os.PathLike, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically: into a temporary file in the same folder, then renamed.
 
-    A failure (a full disk, no permission, an interrupted run) leaves ``path``
-    as it was, or absent, and removes the temporary file; it never leaves a
-    partial file.  ``path`` itself must be absent or a regular file: a folder,
-    a device such as ``/dev/full`` or a FIFO is never renamed over
-    (:class:`IsADirectoryError` or :class:`FileExistsError`).
+    A failure leaves ``path`` as it was (or absent) and no temporary file.  Missing folders are
+    created.  Returns ``path``.
+
+    Raises
+    ------
+    IsADirectoryError
+        If ``path`` is a folder.
+    FileExistsError
+        If ``path`` exists and is not a regular file (a device, FIFO or socket).
     """
     import stat
     import tempfile
@@ -340,30 +318,24 @@ def write_file(path: str | os.PathLike, data: bytes) -> Path:
 
 
 def save(ac: Aircraft, name: str, path: str | os.PathLike) -> Path:
-    """Write one recording to an ``.rrd`` file (atomically, :func:`write_file`) and return its path.
-
-    An existing regular file at ``path`` is replaced; the command line asks
-    for ``--force`` before it calls this.
-    """
+    """Write recording ``name`` to an ``.rrd`` file (atomically, :func:`write_file`), replacing one
+    there, and return its path."""
     return write_file(path, recording_bytes(recording(ac, name)))
 
 
 def show(rec, ac: Aircraft | None = None, *, width: int | str = "auto", height: int = 560) -> None:
     """Show a recording in the notebook with rerun's viewer widget, offline.
 
-    The viewer (JavaScript and WebAssembly) is inlined into the notebook
-    (``RERUN_NOTEBOOK_ASSET=inline``), so nothing is fetched from the
-    internet.  It adds about 23 MB to the page: tag the cell ``rerun-live``
-    so that its output is never stored (``make notebooks`` strips it).
+    The viewer (about 23 MB) is inlined into the notebook (``RERUN_NOTEBOOK_ASSET=inline``), so
+    nothing is fetched from the internet.
 
     Parameters
     ----------
     rec : rerun.RecordingStream, str or path-like
-        A recording from :func:`recording`, the name of a recording of the
-        registry (then ``ac`` is needed, or the bundled data set is used), or
-        the path of an ``.rrd`` file (e.g. from ``flightdyn animate``).
+        A recording from :func:`recording`, the name of one (as there), or the path of an
+        ``.rrd`` file (a string or path ending in ``.rrd`` or holding a path separator).
     ac : Aircraft, optional
-        The data set for a recording given by name.
+        The data set for a recording given by name (default: the bundled one).
     width, height : int or "auto"
         Size of the viewer, px.
 

@@ -244,6 +244,14 @@ def test_the_package_knows_nothing_of_the_book_s_layer():
             assert build not in text, (path.name, build)
 
 
+def test_the_book_s_layer_uses_only_the_package_s_public_names():
+    """book/_ext calls flightdyn as any user would: no private name imported or called."""
+    private = re.compile(r"from flightdyn[\w.]* import [^\n]*\b_[a-z]\w*|\b(?:fd|eq|nl|au|tb|hq|ev|tr|viz)\._[a-z]\w*")
+    for path in (ROOT / "book" / "_ext").glob("*.py"):
+        found = private.findall(path.read_text(encoding="utf-8"))
+        assert not found, (path.name, found)
+
+
 def test_a_glued_number_that_is_rounding_noise_is_refused():
     # 5.8e-19 for a zero at the origin was stored on one machine and 0.0 on another (another BLAS kernel)
     from unittest import mock

@@ -295,14 +295,14 @@ def modes_table(
 
 
 def _english(key: str, value: float) -> str:
-    from flightdyn.aircraft import _ureg
+    from flightdyn.aircraft import unit_registry
 
     if key in _ANGLES:
         return f"{math.degrees(value):.4g}°"
     if key not in ENGLISH_UNITS:
         return "(same)"
     unit = next(u for s, keys in SCHEMA.items() for k, (u, _) in keys.items() if k == key)
-    q = _ureg().Quantity(value, unit).to(ENGLISH_UNITS[key])
+    q = unit_registry().Quantity(value, unit).to(ENGLISH_UNITS[key])
     text = ENGLISH_UNITS[key].replace("**2", "²").replace("*", " ")
     return f"{fmt(q.magnitude, 6)} {text}"
 

@@ -49,6 +49,41 @@ __all__ = [
 ]
 
 
+def _scene(rec: Recording, ac: Aircraft, t, histories, description: str, **kw) -> Scene:
+    """:func:`flightdyn.recordings.comparison_scene` with the recording's name, title and playing speed."""
+    return comparison_scene(
+        ac,
+        t,
+        histories,
+        name=rec.name,
+        title=f"{rec.title} ({rec.playing})",
+        description=description,
+        speedup=rec.speedup,
+        **kw,
+    )
+
+
+def _side_by_side(rec: Recording, model, t, histories: dict, description: str) -> Scene:
+    """Two airplanes about one nonlinear model's trim, the second drawn 60 m to the right, the frame
+    following the first; bank, heading and yaw rate plotted."""
+    labels = list(histories)
+    return _scene(
+        rec,
+        model.trim.data_at_trim,
+        t,
+        histories,
+        description,
+        follow=labels[0],
+        stations={labels[1]: (0.0, 60.0, 0.0)},
+        series=(
+            ("phi", "Bank φ (deg)", 6, math.degrees(1)),
+            ("psi", "Heading ψ (deg)", 8, math.degrees(1)),
+            ("r", "Yaw rate r (deg/s)", 5, math.degrees(1)),
+        ),
+        steady=(0.0, float(model.trim.state[7]), 0.0),
+    )
+
+
 def _release_scene(ac: Aircraft, rec: Recording, phi_deg: float) -> Scene:
     from flightdyn import nonlinear as nl
 
@@ -72,14 +107,12 @@ def _release_scene(ac: Aircraft, rec: Recording, phi_deg: float) -> Scene:
         f"{lin_h.min():.0f} m (linear).\n\n"
         f"{rec.duration:g} s of flight, {rec.playing}; the plots are in true seconds."
     )
-    return comparison_scene(
+    return _scene(
+        rec,
         model.trim.data_at_trim,
         rel.t,
         rel.histories(),
-        name=rec.name,
-        title=f"{rec.title} ({rec.playing})",
-        description=description,
-        speedup=rec.speedup,
+        description,
         follow="linear",
         steady=(0.0, float(model.trim.state[7]), 0.0),
     )
@@ -133,14 +166,12 @@ def _dutch_roll_pair_scene(ac: Aircraft, rec: Recording) -> Scene:
         "the plots are in true seconds."
     )
     # the frame does not follow anyone's track: both are drawn about their own steady paths
-    return comparison_scene(
+    return _scene(
+        rec,
         drawn[next(iter(drawn))],
         t,
         histories,
-        name=rec.name,
-        title=f"{rec.title} ({rec.playing})",
-        description=description,
-        speedup=rec.speedup,
+        description,
         aircraft=drawn,
         series=(
             ("phi", "Bank φ (deg)", 6, math.degrees(1)),
@@ -169,23 +200,7 @@ def _closed_loop_pair(ac: Aircraft, rec: Recording, t, perturbations: dict, line
         + "\n\n".join(lines)
         + f"\n\n{rec.duration:g} s of flight, {rec.playing}; the plots are in true seconds."
     )
-    return comparison_scene(
-        model.trim.data_at_trim,
-        t,
-        histories,
-        name=rec.name,
-        title=f"{rec.title} ({rec.playing})",
-        description=description,
-        speedup=rec.speedup,
-        follow=labels[0],
-        stations={labels[1]: (0.0, 60.0, 0.0)},
-        series=(
-            ("phi", "Bank φ (deg)", 6, math.degrees(1)),
-            ("psi", "Heading ψ (deg)", 8, math.degrees(1)),
-            ("r", "Yaw rate r (deg/s)", 5, math.degrees(1)),
-        ),
-        steady=(0.0, float(model.trim.state[7]), 0.0),
-    )
+    return _side_by_side(rec, model, t, histories, description)
 
 
 def _yaw_damper_gain(ac: Aircraft) -> float:
@@ -303,18 +318,16 @@ def _turbulence_scene(ac: Aircraft, rec: Recording) -> Scene:
     model = nl.NonlinearModel(ac)
     states = {label: nl.states_from_perturbations(model, t, p) for label, p in pert.items()}
     labels = list(states)
-    sc = comparison_scene(
+    sc = _scene(
+        rec,
         model.trim.data_at_trim,
         t,
         states,
-        name=rec.name,
-        title=f"{rec.title} ({rec.playing})",
-        description=(
+        (
             f"## {rec.title}\n\n{what} **Solid**: {labels[0]}. **Orange**: {labels[1]}, drawn 60 m to the "
             "right of where it is. Both fly the linear models; the frame follows the solid airplane's ground "
             "track.\n\n" + "\n\n".join(lines) + f"\n\n{rec.duration:g} s of flight, {rec.playing}."
         ),
-        speedup=rec.speedup,
         follow=labels[0],
         stations={labels[1]: (0.0, 60.0, 0.0)},
         series=(
@@ -374,8 +387,8 @@ def engine_failure(ac: Aircraft, duration: float, dt: float = 0.02) -> dict:
     from flightdyn import nonlinear as nl
 
     model = nl.NonlinearModel(ac)
-    prop = eq._propulsion(ac)
-    engine = eq.critical_engine(ac)
+    engine = eq.critical_engine(ac)  # a PropulsionError that says what is missing, for data without engines
+    prop = ac.propulsion
     per_engine = model.trim.thrust / len(prop["engine_y"])
     N = eq.asymmetric_yawing_moment(ac, engine, ac.V, per_engine)
     lost = per_engine + prop["windmill_drag"]
@@ -424,23 +437,7 @@ def _engine_failure_scene(ac: Aircraft, rec: Recording) -> Scene:
         "where it is. Both fly the "
         "nonlinear model.\n\n" + "\n\n".join(lines) + f"\n\n{rec.duration:g} s of flight, {rec.playing}."
     )
-    return comparison_scene(
-        run["model"].trim.data_at_trim,
-        t,
-        hist,
-        name=rec.name,
-        title=f"{rec.title} ({rec.playing})",
-        description=description,
-        speedup=rec.speedup,
-        follow=labels[0],
-        stations={labels[1]: (0.0, 60.0, 0.0)},
-        series=(
-            ("phi", "Bank φ (deg)", 6, math.degrees(1)),
-            ("psi", "Heading ψ (deg)", 8, math.degrees(1)),
-            ("r", "Yaw rate r (deg/s)", 5, math.degrees(1)),
-        ),
-        steady=(0.0, float(run["model"].trim.state[7]), 0.0),
-    )
+    return _side_by_side(rec, run["model"], t, hist, description)
 
 
 #: Every recording of the book, by name, in the book's order: the airplane's modes and responses,
