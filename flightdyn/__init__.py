@@ -1,31 +1,24 @@
 """flightdyn: small-perturbation flight dynamics of rigid aircraft.
 
-The package follows the book's chapters, one module a concept:
-
 * :mod:`flightdyn.aircraft`: the data model, TOML loading and validation;
-* :mod:`flightdyn.atmosphere`: the International Standard Atmosphere and the constants;
-* :mod:`flightdyn.notation`: the symbols of the keys (LaTeX and plain text);
-* :mod:`flightdyn.derivatives`: dimensional derivatives (Appendix B);
-* :mod:`flightdyn.linear`: the state-space models;
-* :mod:`flightdyn.modes`: the mode vocabulary, the rules that name the roots, the figures;
+* :mod:`flightdyn.atmosphere`, :mod:`flightdyn.notation`: the standard atmosphere, the keys' symbols;
+* :mod:`flightdyn.derivatives`, :mod:`flightdyn.linear`, :mod:`flightdyn.modes`: dimensional
+  derivatives, state-space models, the modes;
 * :mod:`flightdyn.check`: warnings for suspicious data;
-* :mod:`flightdyn.derivation`: the linearised equations of motion derived with SymPy (imported
-  on use);
-* :mod:`flightdyn.approximations`, :mod:`flightdyn.handling`: mode approximations and
-  MIL-F-8785C levels;
-* :mod:`flightdyn.equilibrium`: static stability, neutral and manoeuvre points, trim at any
-  speed, steady sideslips and turns; :mod:`flightdyn.envelope`: the flight conditions and their
-  level maps;
-* :mod:`flightdyn.sweep`: mode figures for many parameter sets at once;
-* :mod:`flightdyn.transfer`, :mod:`flightdyn.augmentation`: transfer functions and their zeros,
-  and the loops that augment the airplane (yaw damper, pitch damper, autothrottle, attitude hold);
+* :mod:`flightdyn.derivation`: the linearised equations of motion derived with SymPy;
+* :mod:`flightdyn.approximations`, :mod:`flightdyn.handling`, :mod:`flightdyn.envelope`: mode
+  approximations, MIL-F-8785C levels, level maps over flight conditions;
+* :mod:`flightdyn.equilibrium`: static stability, trim, steady sideslips and turns;
+* :mod:`flightdyn.sweep`: modes of many parameter sets at once;
+* :mod:`flightdyn.transfer`, :mod:`flightdyn.augmentation`: transfer functions, augmentation loops;
 * :mod:`flightdyn.rigidbody`, :mod:`flightdyn.aerodynamics`, :mod:`flightdyn.nonlinear`: the
-  equations of motion (compiled from the derivation), the aerodynamic models, and the nonlinear
-  6-DOF model with trim, simulation and linearisation;
-* :mod:`flightdyn.turbulence`: Dryden gusts (MIL-F-8785C), the airplane's RMS response and a
-  discrete gust;
-* :mod:`flightdyn.airframe`: the airplane's drawing; :mod:`flightdyn.recordings`: what each 3-D
-  recording shows; :mod:`flightdyn.viz`: the recordings logged for Rerun (needs rerun-sdk).
+  nonlinear 6-DOF model, its trim, simulation and linearisation;
+* :mod:`flightdyn.turbulence`: Dryden gusts and RMS response;
+* :mod:`flightdyn.airframe`, :mod:`flightdyn.recordings`, :mod:`flightdyn.viz`: 3-D recordings for
+  Rerun (``viz`` needs rerun-sdk).
+
+``import flightdyn`` loads the modules of the first three items; the others are imported on first
+attribute access (``fd.handling``).
 
 Examples
 --------
@@ -43,7 +36,7 @@ from .modes import Mode, lateral_modes, longitudinal_modes
 
 __version__ = "0.1.0"
 
-# SciPy's integrators are slow to import; load the nonlinear model on first use.
+# Loaded on first access (SciPy and SymPy are slow to import).
 _LAZY = {
     "nonlinear": ("nonlinear", None),
     "sweep": ("sweep", None),

@@ -1,31 +1,13 @@
-"""Aerodynamic models: the forces and moments that drive the rigid body.
+"""Aerodynamic models: the loads that drive the rigid body (:mod:`flightdyn.rigidbody`).
 
-The equations of motion (:mod:`flightdyn.rigidbody`) are the same for every
-model here; what varies is how the loads follow from the motion.  Each model
-is a callable ``loads(x, alpha1, de, ih, da, dr, CTx)`` that returns two
-lists of six numbers, ``X, Y, Z, L, M, N`` in body axes (N and N m): the
-loads without the :math:`\\dot\\alpha` terms, and the loads per unit
-:math:`\\dot\\alpha` (rad/s).  ``x`` holds the body velocities and rates
-``u, v, w, p, q, r`` (the first six states), ``alpha1`` the angle between the
-body reference line and the body x axis of the states, and the controls are
-absolute settings (rad; ``CTx`` the thrust coefficient :math:`T/\\bar q_1 S`).
-
-:func:`coefficient_model`
-    The data's coefficients, linear in the motion variables, with the dynamic
-    pressure of the actual speed: :math:`\\bar q = \\tfrac12\\rho V^2`, lift and
-    drag perpendicular and opposite to the velocity.  This is the simulator's
-    model; linearised about its trim it gives Appendix B's dimensional
-    derivatives (the :math:`2C_{D_1}` of :math:`X_u`, for example, is the
-    change of dynamic pressure with speed).
-:func:`derivative_model`
-    Appendix B's dimensional derivatives themselves, about the data's steady
-    state: the loads that balance gravity there, plus terms linear in the
-    perturbations.  Its linearisation is exactly the linear model, which is
-    what the derivation's check needs (:mod:`flightdyn.nonlinear`,
-    ``aerodynamics="derivatives"``).
-
-Both assume still air of constant density (the density of the data's
-:math:`\\bar q_1` and :math:`U_1`).
+Each model is a callable ``loads(x, alpha1, de, ih, da, dr, CTx)`` returning two
+lists of six numbers, ``X, Y, Z, L, M, N`` in body axes (N and N m): the loads
+without the :math:`\\dot\\alpha` terms, and the loads per unit :math:`\\dot\\alpha`
+(rad/s).  ``x`` holds the states of ``flightdyn.rigidbody.STATES`` (``u, v, w,
+p, q, r`` first; the altitude ``x[11]`` is read only with ``density="isa"``),
+``alpha1`` is the angle between the body reference line and the states' body
+x axis, and the controls are absolute settings (rad; ``CTx`` the thrust
+coefficient).
 """
 
 from __future__ import annotations
@@ -43,15 +25,27 @@ Loads = Callable[..., tuple[list, list]]
 
 
 def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
-    """The coefficient form: forces from :math:`C_L, C_D, C_{T_x}, C_y, C_l, C_m, C_n`.
+    """The coefficient form: loads from :math:`C_L, C_D, C_{T_x}, C_y, C_l, C_m, C_n` at the actual speed.
 
-    ``density="constant"`` (the default, the linear model's assumption) keeps
-    the data's density at every height; ``density="isa"`` scales it with the
-    standard atmosphere, :math:`\\rho(h) = \\rho_1\\,\\rho_{ISA}(h)/\\rho_{ISA}(h_1)`,
-    so that the trim is unchanged.  The thrust, a coefficient times
-    :math:`\\bar q S`, then scales with the density too (a jet's thrust at
-    constant throttle falls with density roughly so).
+    Parameters
+    ----------
+    ac : Aircraft
+    density : {"constant", "isa"}
+        ``"constant"``: the data's density :math:`\\rho_1 = 2\\bar q_1/U_1^2` at every
+        height; ``"isa"``: :math:`\\rho(h) = \\rho_1\\,\\rho_{ISA}(h)/\\rho_{ISA}(h_1)`,
+        thrust included (it is a coefficient times :math:`\\bar q S`).
 
+    Returns
+    -------
+    Loads
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``density``.
+
+    Notes
+    -----
     With :math:`V = |\\mathbf v|`, :math:`\\hat u = (V - U_1)/U_1`,
     :math:`\\alpha = \\operatorname{atan2}(w, u)`, :math:`\\beta = \\arcsin(v/V)`,
     :math:`\\hat q = q\\bar c/2V`, :math:`\\hat p, \\hat r = (p, r)\\,b/2V`,
@@ -69,8 +63,7 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
 
     and :math:`C_y, C_l, C_n` linear in :math:`\\beta, \\hat p, \\hat r, \\delta_a,
     \\delta_r` (with :math:`C_{n_\\beta} + C_{n_{T_\\beta}}`).  Forces are
-    :math:`\\bar q S` times the coefficients, :math:`\\bar q = \\tfrac12\\rho V^2`,
-    :math:`\\rho = 2\\bar q_1/U_1^2`; lift and drag act in the plane of symmetry,
+    :math:`\\bar q S` times the coefficients, :math:`\\bar q = \\tfrac12\\rho V^2`;
     :math:`X = \\bar q S(C_L\\sin\\alpha - C_D\\cos\\alpha + C_{T_x})`,
     :math:`Z = -\\bar q S(C_L\\cos\\alpha + C_D\\sin\\alpha)`; side force along
     :math:`y`, thrust along :math:`x`.
@@ -116,7 +109,7 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
         Cm = Cm0 + Cma * ab + Cmu * uhat + Cmq * q * kc + Cmde * de + Cmih * ih + CmT1 + CmTu * uhat + CmTa * alpha
         Cl = Clb * beta + (Clp * p + Clr * r) * kb + Clda * da + Cldr * dr
         Cn = Cnb * beta + (Cnp * p + Cnr * r) * kb + Cnda * da + Cndr * dr
-        # The alphadot lift acts, like all lift, perpendicular to the velocity.
+        # the alphadot lift, like all lift, perpendicular to the velocity
         dL = qS * CLad * kc
         return (
             [
@@ -134,17 +127,15 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
 
 
 def derivative_model(ac: Aircraft) -> Loads:
-    """Appendix B's dimensional derivatives, about the data's steady state.
+    """The loads of the dimensional derivatives, about the data's steady state.
 
-    The loads are those of the steady state, which balance gravity
-    (:math:`X_1 = mg\\sin\\theta_1`, :math:`Z_1 = -mg\\cos\\theta_1`, no moments),
-    plus the derivatives times the perturbations :math:`u = V - U_1`,
+    The steady loads :math:`X_1 = mg\\sin\\theta_1`, :math:`Z_1 = -mg\\cos\\theta_1`
+    (no moments), plus the derivatives times the perturbations :math:`u = V - U_1`,
     :math:`\\alpha = \\operatorname{atan2}(w, u)`, :math:`\\beta = \\arcsin(v/V)`,
-    the rates and the control deflections: forces are the mass times the
-    :math:`X, Y, Z` derivatives, moments the stability-axis inertia times the
-    :math:`L, M, N` derivatives.  ``alpha1`` is ignored (the axes are the
-    data's), and ``CTx`` adds :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})` to
-    :math:`X`.
+    the rates and the controls: forces are the mass, moments the stability-axis
+    inertia, times the derivatives.  ``alpha1`` is ignored; ``CTx`` adds
+    :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})` to :math:`X`.  The model's linearisation
+    is exactly the linear model of ``flightdyn.linear``.
     """
     d = dimensional_derivatives(ac)
     inertia = stability_inertia(ac)

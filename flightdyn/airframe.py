@@ -1,14 +1,9 @@
-"""The airplane's shape, built in code to the data's scale: a recognisable 747, or any airplane.
+"""The airplane's drawing, to the data's scale, for the 3-D recordings and still pictures.
 
-One geometry serves the 3-D recordings (:mod:`flightdyn.viz`), the still
-pictures of the recordings and the three-view of the book.  It is a drawing,
-not a loft: the span is the data's ``b`` and the wing's mean aerodynamic
-chord the data's ``cbar``, with its quarter chord at the origin (the centre
-of gravity); the rest is the data's optional ``[shape]`` section (the
-bundled 747's from its published general arrangement, rounded), generic
-where it says nothing (see :func:`shape`, :func:`airframe`).
-
-Axes are geometric body axes: x forward, y right, z down, metres.
+The span is the data's ``b`` and the wing's mean aerodynamic chord its ``cbar``,
+with the quarter chord at the origin (the centre of gravity); the rest comes from
+the data's optional ``[shape]`` section (:func:`shape`).  Axes are geometric body
+axes: x forward, y right, z down, metres.
 """
 
 from __future__ import annotations
@@ -21,8 +16,7 @@ from .aircraft import AircraftData
 
 __all__ = ["FUSELAGE_LENGTH", "B747", "shape", "fuselage_length", "airframe", "triangles", "draw", "three_view"]
 
-#: Overall length of the 747-200 fuselage drawn, m (231 ft 10 in, Boeing,
-#: *747 Airplane Characteristics for Airport Planning*, D6-58326, sec. 2.2).
+#: Fuselage length of the 747-200 drawing, m: other drawings' details scale by their fuselage length over this.
 FUSELAGE_LENGTH = 70.6
 
 
@@ -33,11 +27,7 @@ def _trapezoid(root_le, root_chord, tip_le, tip_chord):
 
 
 def _slab(quad: np.ndarray, thickness: float):
-    """A closed, flat-shaded slab on a planar quadrilateral: (positions, normals) of a triangle list.
-
-    The quad is offset by ±thickness/2 along its normal; every face gets its
-    own vertices so that the shading is flat.
-    """
+    """A closed, flat-shaded slab (±thickness/2) on a planar quad: (positions, normals) of a triangle list."""
     n = np.cross(quad[1] - quad[0], quad[3] - quad[0])
     n = n / np.linalg.norm(n)
     top, bottom = quad + 0.5 * thickness * n, quad - 0.5 * thickness * n
@@ -56,8 +46,7 @@ def _slab(quad: np.ndarray, thickness: float):
     return np.array(pos), np.array(nrm)
 
 
-#: The 747-200's drawing (the bundled 747 files' ``[shape]``): the proportions every other drawing's
-#: details (tail chords and stations, nacelles) are scaled from.
+#: The 747-200's ``[shape]`` (as in the bundled 747 files), whose proportions other drawings' details scale from.
 B747 = {
     "fuselage_length": FUSELAGE_LENGTH,
     "fuselage_diameter": 6.5,
@@ -77,10 +66,10 @@ B747 = {
 def shape(ac: AircraftData) -> dict:
     """The drawing's parameters: the data's ``[shape]`` (:data:`flightdyn.aircraft.SHAPE_KEYS`), the rest generic.
 
-    A key the data do not give is scaled from the span ``b`` (an airplane of no
-    particular type): fuselage 0.9 ``b`` long and 0.1 of that in diameter,
-    unswept wing of taper 0.5 and 3° dihedral, low; tail span 0.35 ``b``, fin
-    0.14 of the fuselage length high; no engines drawn on the wing.
+    Defaults: fuselage 0.9 ``b`` long and 0.1 of its length in diameter; low,
+    unswept wing of taper 0.5 and 3° dihedral; tail span 0.35 ``b``, tail sweep
+    the wing's; fin 0.14 of the fuselage length high, 35° sweep; no engines, no
+    upper deck.
     """
     given = dict(getattr(ac, "shape", {}) or {})
     length = given.get("fuselage_length", 0.9 * ac.b)
@@ -111,22 +100,20 @@ def fuselage_length(ac: AircraftData) -> float:
 def airframe(ac: AircraftData, length: float | None = None) -> dict:
     """The airplane's drawing in geometric body axes (x forward, y right, z down), m.
 
-    The span is the data's ``b`` and the wing's mean aerodynamic chord the
-    data's ``cbar``, with its quarter chord at the origin (the centre of
-    gravity); the rest is :func:`shape`: the data's ``[shape]`` section (the
-    bundled 747's is its general arrangement, rounded: fuselage 70.6 m long and
-    6.5 m wide, taper ratio 0.25, quarter-chord sweep 37.5°, dihedral 7°,
-    horizontal tail span 0.37 ``b``, fin 10 m high, engines at 0.40 and 0.71
-    of the semispan), generic where it gives nothing.  The nose is 0.45 of the
-    fuselage length ahead of the centre of gravity; tail chords and stations
-    and the nacelles keep the 747's proportions to the fuselage.  ``length``
-    overrides the fuselage length.
+    The nose is 0.45 of the fuselage length ahead of the centre of gravity.
+
+    Parameters
+    ----------
+    ac : AircraftData
+        Span ``b``, chord ``cbar`` and :func:`shape`.
+    length : float, optional
+        Fuselage length, m, instead of the shape's.
 
     Returns
     -------
     dict
         ``"capsules"``: arrays ``lengths, radii, translations, quaternions``
-        (capsule axes along +z rotated onto x; translations are the aft end)
+        (capsule axes along +z rotated onto x; translations the aft cap's centre)
         and ``colors``; ``"mesh"``: ``positions, normals, colors`` of the
         wing and tail slabs (triangle list); ``"tips"``: ``(3, 3)`` nose, left
         and right wing tip.
@@ -183,7 +170,7 @@ def airframe(ac: AircraftData, length: float | None = None) -> dict:
         col.append(np.tile(c, (len(p), 1)))
 
     # Capsules: fuselage, the upper deck, the engines.  A capsule's axis is +z;
-    # a quarter turn about y puts it along +x, so translations are the aft end.
+    # a quarter turn about y puts it along +x, so translations are the aft cap's centre.
     along_x = Rotation.from_euler("y", 90, degrees=True).as_quat()
     caps = [(length - 2 * radius, radius, [tail_end + radius, 0, 0], (235, 238, 242, 255))]
     if sh["upper_deck"]:
@@ -218,8 +205,7 @@ def airframe(ac: AircraftData, length: float | None = None) -> dict:
 
 
 def _capsule_triangles(length: float, radius: float, aft: np.ndarray, segments: int = 20, rings: int = 4):
-    """Triangles of a capsule along +x whose aft end cap is centred on ``aft`` (a cylinder of ``length``
-    with hemispherical ends of ``radius``), as rerun's ``Capsules3D`` places it."""
+    """Triangles of a capsule along +x (cylinder ``length``, ends of ``radius``), aft cap centred on ``aft``."""
     theta = np.linspace(0.0, 2 * np.pi, segments + 1)
     # profile: (x, r) from the aft pole to the front pole
     aft_cap = [(-radius * math.cos(a), radius * math.sin(a)) for a in np.linspace(0, np.pi / 2, rings + 1)]
@@ -286,8 +272,6 @@ def draw(
     ----------
     ax : mpl_toolkits.mplot3d.Axes3D
     ac : AircraftData
-        For the span and chord; its ``alpha`` (the angle of the fuselage
-        datum above the stability x axis) unless ``pitch_datum`` is given.
     rotation : scipy.spatial.transform.Rotation, optional
         Body (stability) axes to earth axes (north, east, down).
     offset : sequence of 3 float
@@ -297,7 +281,8 @@ def draw(
     colour : RGBA, optional
         One colour for the whole airplane (a ghost); by default the drawing's.
     pitch_datum : float, optional
-        Angle of the drawing's datum above the body x axis, rad (default ``ac.alpha``).
+        Angle of the drawing's datum above the x axis of ``rotation``'s body axes, rad
+        (default ``ac.alpha``).
     """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     from scipy.spatial.transform import Rotation
@@ -315,8 +300,7 @@ def draw(
 
 
 def three_view(ac: AircraftData, fig=None):
-    """A three-view of the drawing (top, side, front) with the span, the fuselage length and the
-    centre of gravity marked; the same geometry as the recordings.
+    """A three-view of the drawing (top, side, front), the span, fuselage length and centre of gravity marked.
 
     Parameters
     ----------
@@ -408,7 +392,7 @@ def _silhouette(ax, ac, view: str, angle: float = 0.0, offset=(0.0, 0.0), colour
     ax.add_collection(PolyCollection(pts[order], facecolors=shaded[order], edgecolors="none", zorder=1))
 
 
-#: The conventions figure's label sizes (pt), at the figure's printed size (the text column's width)
+#: Label and note font sizes of the conventions figure, pt.
 LABEL_SIZE, NOTE_SIZE = 11.5, 10.0
 
 
@@ -427,8 +411,7 @@ def _arrow(ax, start, direction, length, label, colour="k", offset=(0.0, 0.0), *
 
 
 def _arc(ax, centre, radius, a0, a1, label, colour="k", label_radius=None, arrow=True, label_at=None, **kw):
-    """An arc from angle ``a0`` to ``a1`` (rad) with its label at its middle, ``label_radius`` from the centre,
-    or at ``label_at`` (a point)."""
+    """An arc from ``a0`` to ``a1`` (rad), labelled at its middle (``label_radius``) or at ``label_at``."""
     from matplotlib.patches import FancyArrowPatch
 
     t = np.linspace(a0, a1, 40)
@@ -446,10 +429,7 @@ def _arc(ax, centre, radius, a0, a1, label, colour="k", label_radius=None, arrow
 
 
 def conventions_figure(ac: AircraftData):
-    """The axes and sign conventions of the book, drawn on the airplane: earth, body and stability
-    axes, the Euler angles, the angles of attack and sideslip, and positive rates and control
-    deflections.  Angles are exaggerated for legibility; the figure is the text column's width, and
-    every label sits clear of the lines and of the airplane.
+    """The axes and sign conventions drawn on the airplane (side, top and rear views; angles exaggerated).
 
     Returns
     -------

@@ -1,8 +1,7 @@
-"""The International Standard Atmosphere (ISO 2533:1975 / US Standard Atmosphere 1976), 0-20 km.
+"""The International Standard Atmosphere (ISO 2533:1975 / US Standard Atmosphere 1976), -610 m to 20 km.
 
-Only the two lowest layers are modelled: the troposphere (lapse rate
--6.5 K/km up to 11 km) and the isothermal lower stratosphere (216.65 K up to
-20 km).  Altitudes are geopotential, as pressure altitudes are.
+Two layers: the troposphere (-6.5 K/km up to 11 km) and the isothermal lower
+stratosphere (216.65 K).  Altitudes are geopotential.
 """
 
 from __future__ import annotations
@@ -11,7 +10,7 @@ import math
 
 __all__ = ["isa", "G0", "R_AIR", "GAMMA_AIR"]
 
-#: Standard gravity, m/s² (exact, 3rd CGPM 1901; the US 1976 standard uses it too).
+#: Standard gravity, m/s².
 G0 = 9.80665
 #: Specific gas constant of dry air, J/(kg K) (US 1976).
 R_AIR = 287.05287

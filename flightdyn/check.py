@@ -1,39 +1,22 @@
 """Checks of legal but suspicious aircraft data.
 
-:func:`check` returns a list of :class:`Finding`; each states the number it
-is based on.  Findings are ``"warning"`` (worth a look) or ``"error"`` (the
-data are almost certainly corrupted: results computed from them are
-meaningless).  Data that cannot be loaded at all raise
-:class:`~flightdyn.aircraft.DataError` instead.
+:func:`check` returns a list of :class:`Finding`, each stating the numbers it is based on:
+``"warning"`` (worth a look) or ``"error"`` (the data are almost certainly corrupted).  Data that
+cannot be loaded raise :class:`~flightdyn.aircraft.DataError` instead.  The checks:
 
-The checks
-----------
-* **Standard atmosphere**: ``V`` against ``mach * a(h)`` and ``qbar`` against
-  ``rho(h) V^2 / 2`` of the ISA (:mod:`flightdyn.atmosphere`), tolerance
-  1 % and 0.5 %.
-* **Steady state**: ``CL1`` against ``m g cos(gamma) / (qbar S)`` (2 %);
-  ``CL0 + CLalpha alpha`` against ``CL1`` and ``CD0 + CDalpha alpha``
-  against ``CD1`` (5 %, when ``CL0``/``CD0`` are given); in level flight
-  ``CTx1`` against ``CD1`` (5 %); ``cg`` within the chord; ``alpha`` below 15 deg.
-* **Relations that theory fixes**: the speed derivative of thrust of a jet,
-  whose thrust hardly changes with speed, is :math:`C_{T_{x_u}} \\approx
-  -2C_{T_{x_1}}` (thrust coefficient :math:`T/\\bar q S` with :math:`\\bar q
-  \\propto U^2`; a propeller at constant power gives :math:`-3C_{T_{x_1}}`):
-  a ratio outside -3.5 to 0 is flagged (``thrust-speed``).  The elevator and
-  the stabiliser act through the same tail arm, so
-  :math:`C_{m_{\\delta_e}}/C_{L_{\\delta_e}}` and :math:`C_{m_{i_h}}/C_{L_{i_h}}`
-  (minus the arm in chords) agree within 25 % (``tail-arm``).
-* **Signs and ranges** of the derivatives (:data:`RANGES`).  The signs are
-  those static and dynamic stability require of a conventional airplane
-  (Roskam Part I, ch. 4; Etkin & Reid ch. 2, 5); the bounds are wide bands
-  chosen by the authors of this package to catch gross errors: a wrong sign,
-  a factor of ten, degrees taken for radians.  They are not design limits.
-* **The optional sections**: engines placed asymmetrically, a thrust-to-weight
-  ratio outside 0.05 to 1.5, a windmilling drag above a live engine's thrust,
-  a pilot's seat behind the last row.
-* **Repeated runs**: the same run of four or more values (at least three of
-  them distinct and non-zero) appearing twice across the coefficient tables,
-  the signature of a table pasted over another.
+* ISA: ``V`` against ``mach * a(h)`` (1 %), ``qbar`` against ``rho(h) V^2/2`` (0.5 %);
+* steady state: ``CL1`` against ``m g cos(gamma)/(qbar S)`` (2 %); ``CL0 + CLalpha alpha`` and
+  ``CD0 + CDalpha alpha`` against ``CL1`` and ``CD1`` when ``CL0``/``CD0`` are given (5 %); in
+  level flight ``CTx1`` against ``CD1`` (5 %) and ``CTxu/CTx1`` within -3.5 to 0; ``cg`` within
+  the chord; ``|alpha|`` up to 15 deg;
+* ``-Cmde/CLde`` against ``-Cmih/CLih``, the tail arm (25 %);
+* signs and ranges of the coefficients (:data:`RANGES`);
+* ``[propulsion]`` and ``[stations]``: asymmetric engines, thrust-to-weight outside 0.05 to 1.5,
+  windmilling drag above a live engine's thrust, the pilot's seat not ahead of the last row;
+* a short-period, Dutch roll or roll mode with a root of non-negative real part (an error if the
+  modes cannot be computed);
+* a run of four or more values (at least three distinct non-zero) repeated in the coefficient
+  tables (error).
 """
 
 from __future__ import annotations
@@ -78,7 +61,8 @@ class Finding:
         return f"{self.severity}: [{self.code}] {', '.join(self.fields)}: {self.message}"
 
 
-#: key -> (low, high, what the sign means).  Per radian where applicable.
+#: key -> (low, high, what the sign means).  Per radian where applicable.  Wide bands that catch a
+#: wrong sign, a factor of ten or degrees taken for radians; not design limits.
 RANGES: dict[str, tuple[float, float, str]] = {
     "CLalpha": (1.5, 8.0, "lift-curve slope must be positive"),
     "CLalphadot": (-3.0, 15.0, ""),
@@ -158,7 +142,7 @@ def _unit_hint(ratio: float) -> str:
 
 
 def check(ac: Aircraft) -> list[Finding]:
-    """Run every check on an aircraft; return the findings (possibly none).
+    """Run every check on an aircraft; return the findings (possibly an empty list).
 
     Examples
     --------
@@ -169,50 +153,43 @@ def check(ac: Aircraft) -> list[Finding]:
     out: list[Finding] = []
     v = ac.values
 
+    def warn(code: str, keys, message: str) -> None:
+        out.append(Finding("warning", code, tuple(_f(k) for k in keys), message))
+
     # --- standard atmosphere -------------------------------------------------
     try:
         atm = isa(v["h"])
     except ValueError as exc:
-        out.append(Finding("warning", "isa-range", (_f("h"),), f"{exc}; atmosphere checks skipped"))
-        atm = None
-    if atm is not None:
+        warn("isa-range", ("h",), f"{exc}; atmosphere checks skipped")
+    else:
         Vm = v["mach"] * atm["a"]
         if _rel(v["V"], Vm) > 0.01:
-            out.append(
-                Finding(
-                    "warning",
-                    "isa-speed",
-                    (_f("V"), _f("mach"), _f("h")),
-                    f"V = {v['V']:.2f} m/s but mach x a(h) = {v['mach']:.3f} x {atm['a']:.2f} = "
-                    f"{Vm:.2f} m/s in the ISA at {v['h']:.0f} m ({100 * (v['V'] / Vm - 1):+.2f} %, "
-                    "tolerance 1 %)",
-                )
+            warn(
+                "isa-speed",
+                ("V", "mach", "h"),
+                f"V = {v['V']:.2f} m/s but mach x a(h) = {v['mach']:.3f} x {atm['a']:.2f} = "
+                f"{Vm:.2f} m/s in the ISA at {v['h']:.0f} m ({100 * (v['V'] / Vm - 1):+.2f} %, "
+                "tolerance 1 %)",
             )
         q_isa = 0.5 * atm["rho"] * v["V"] ** 2
         if _rel(v["qbar"], q_isa) > 0.005:
             q_mach = 0.5 * GAMMA_AIR * atm["p"] * v["mach"] ** 2
-            out.append(
-                Finding(
-                    "warning",
-                    "isa-qbar",
-                    (_f("qbar"), _f("V"), _f("h")),
-                    f"qbar = {v['qbar']:.0f} N/m^2 but rho(h) V^2/2 = {q_isa:.0f} N/m^2 "
-                    f"({100 * (v['qbar'] / q_isa - 1):+.2f} %, tolerance 0.5 %; "
-                    f"gamma p M^2/2 = {q_mach:.0f} N/m^2)",
-                )
+            warn(
+                "isa-qbar",
+                ("qbar", "V", "h"),
+                f"qbar = {v['qbar']:.0f} N/m^2 but rho(h) V^2/2 = {q_isa:.0f} N/m^2 "
+                f"({100 * (v['qbar'] / q_isa - 1):+.2f} %, tolerance 0.5 %; "
+                f"gamma p M^2/2 = {q_mach:.0f} N/m^2)",
             )
 
     # --- steady state ----------------------------------------------------------
     cl_w = ac.m * ac.g * math.cos(v["gamma"]) / (v["qbar"] * v["S"])
     if _rel(v["CL1"], cl_w) > 0.02:
-        out.append(
-            Finding(
-                "warning",
-                "lift-weight",
-                (_f("CL1"), _f("m"), _f("qbar"), _f("S")),
-                f"CL1 = {v['CL1']:.4g} but m g cos(gamma)/(qbar S) = {cl_w:.4g} "
-                f"({100 * (v['CL1'] / cl_w - 1):+.1f} %, tolerance 2 %)" + _unit_hint(v["CL1"] / cl_w),
-            )
+        warn(
+            "lift-weight",
+            ("CL1", "m", "qbar", "S"),
+            f"CL1 = {v['CL1']:.4g} but m g cos(gamma)/(qbar S) = {cl_w:.4g} "
+            f"({100 * (v['CL1'] / cl_w - 1):+.1f} %, tolerance 2 %)" + _unit_hint(v["CL1"] / cl_w),
         )
     defaulted = ac.defaults
     for c0, ca, c1, name in (("CL0", "CLalpha", "CL1", "lift"), ("CD0", "CDalpha", "CD1", "drag")):
@@ -220,64 +197,42 @@ def check(ac: Aircraft) -> list[Finding]:
             continue
         lin = v[c0] + v[ca] * v["alpha"]
         if _rel(lin, v[c1]) > 0.05:
-            out.append(
-                Finding(
-                    "warning",
-                    f"{name}-polar",
-                    (_f(c0), _f(ca), _f(c1), _f("alpha")),
-                    f"{c0} + {ca} alpha = {v[c0]:.4g} + {v[ca]:.4g} x {v['alpha']:.4g} = {lin:.4g} "
-                    f"but {c1} = {v[c1]:.4g} ({100 * (lin / v[c1] - 1) if v[c1] else math.inf:+.1f} %, "
-                    "tolerance 5 %)",
-                )
+            warn(
+                f"{name}-polar",
+                (c0, ca, c1, "alpha"),
+                f"{c0} + {ca} alpha = {v[c0]:.4g} + {v[ca]:.4g} x {v['alpha']:.4g} = {lin:.4g} "
+                f"but {c1} = {v[c1]:.4g} ({100 * (lin / v[c1] - 1) if v[c1] else math.inf:+.1f} %, "
+                "tolerance 5 %)",
             )
-    if abs(v["gamma"]) < 1e-9 and v["CD1"] > 0 and _rel(v["CTx1"], v["CD1"]) > 0.05:
-        out.append(
-            Finding(
-                "warning",
-                "thrust-drag",
-                (_f("CTx1"), _f("CD1")),
-                f"in level steady flight thrust balances drag, but CTx1 = {v['CTx1']:.4g} and CD1 = {v['CD1']:.4g}",
-            )
+    level = abs(v["gamma"]) < 1e-9
+    if level and v["CD1"] > 0 and _rel(v["CTx1"], v["CD1"]) > 0.05:
+        warn(
+            "thrust-drag",
+            ("CTx1", "CD1"),
+            f"in level steady flight thrust balances drag, but CTx1 = {v['CTx1']:.4g} and CD1 = {v['CD1']:.4g}",
         )
-    if abs(v["gamma"]) < 1e-9 and v["CTx1"] > 0:
+    if level and v["CTx1"] > 0:
         ratio = v["CTxu"] / v["CTx1"]
         if not -3.5 <= ratio <= 0.0:
-            out.append(
-                Finding(
-                    "warning",
-                    "thrust-speed",
-                    (_f("CTxu"), _f("CTx1")),
-                    f"CTxu = {v['CTxu']:.4g} is {ratio:.3g} CTx1; a jet's nearly constant thrust gives about -2 CTx1 "
-                    f"({-2 * v['CTx1']:.4g}), a propeller's constant power -3 CTx1 (accepted: -3.5 to 0 CTx1)",
-                )
+            warn(
+                "thrust-speed",
+                ("CTxu", "CTx1"),
+                f"CTxu = {v['CTxu']:.4g} is {ratio:.3g} CTx1; a jet's nearly constant thrust gives about -2 CTx1 "
+                f"({-2 * v['CTx1']:.4g}), a propeller's constant power -3 CTx1 (accepted: -3.5 to 0 CTx1)",
             )
     if v["CLde"] and v["CLih"]:
         arm_e, arm_h = -v["Cmde"] / v["CLde"], -v["Cmih"] / v["CLih"]
         if arm_h and _rel(arm_e, arm_h) > 0.25:
-            out.append(
-                Finding(
-                    "warning",
-                    "tail-arm",
-                    (_f("Cmde"), _f("CLde"), _f("Cmih"), _f("CLih")),
-                    f"the elevator acts through -Cmde/CLde = {arm_e:.3g} chords and the stabiliser through "
-                    f"-Cmih/CLih = {arm_h:.3g} chords; both act on the same tail (tolerance 25 %)",
-                )
+            warn(
+                "tail-arm",
+                ("Cmde", "CLde", "Cmih", "CLih"),
+                f"the elevator acts through -Cmde/CLde = {arm_e:.3g} chords and the stabiliser through "
+                f"-Cmih/CLih = {arm_h:.3g} chords; both act on the same tail (tolerance 25 %)",
             )
     if not 0.0 <= v["cg"] <= 1.0:  # beyond [-1, 2] the loader refuses the value
-        out.append(
-            Finding(
-                "warning", "cg", (_f("cg"),), f"cg = {v['cg']:.4g} cbar lies outside the mean aerodynamic chord [0, 1]"
-            )
-        )
+        warn("cg", ("cg",), f"cg = {v['cg']:.4g} cbar lies outside the mean aerodynamic chord [0, 1]")
     if abs(v["alpha"]) > 15 * DEG:
-        out.append(
-            Finding(
-                "warning",
-                "alpha",
-                (_f("alpha"),),
-                f"alpha = {v['alpha'] / DEG:.1f} deg: linear aerodynamics are doubtful above ~15 deg",
-            )
-        )
+        warn("alpha", ("alpha",), f"alpha = {v['alpha'] / DEG:.1f} deg: linear aerodynamics are doubtful above ~15 deg")
 
     # --- signs and ranges ------------------------------------------------------
     for key, (lo, hi, why) in RANGES.items():
@@ -291,7 +246,7 @@ def check(ac: Aircraft) -> list[Finding]:
         per_deg = x * 180 / math.pi
         if lo <= per_deg <= hi and x != 0 and key not in ("CD0", "CL0", "CL1", "CD1", "CTx1"):
             msg += f"; if it was given per degree, per radian it is {per_deg:.4g}"
-        out.append(Finding("warning", "range", (_f(key),), msg))
+        warn("range", (key,), msg)
 
     out.extend(_optional_sections(ac))
 
@@ -305,56 +260,47 @@ def check(ac: Aircraft) -> list[Finding]:
 def _optional_sections(ac: Aircraft) -> list[Finding]:
     """The ``[propulsion]`` and ``[stations]`` sections: legal, but unusual for an airplane."""
     out = []
+
+    def warn(code: str, fields: tuple[str, ...], message: str) -> None:
+        out.append(Finding("warning", code, fields, message))
+
     prop = getattr(ac, "propulsion", None) or {}
     if prop:
         ys = prop["engine_y"]
         if abs(sum(ys)) > 0.01 * max(abs(y) for y in ys) and any(ys):
-            out.append(
-                Finding(
-                    "warning",
-                    "engines-asymmetric",
-                    ("propulsion.engine_y",),
-                    f"the engines' spanwise positions add up to {sum(ys):.3g} m, not 0: with every engine running "
-                    "their thrust would yaw the airplane",
-                )
+            warn(
+                "engines-asymmetric",
+                ("propulsion.engine_y",),
+                f"the engines' spanwise positions add up to {sum(ys):.3g} m, not 0: with every engine running "
+                "their thrust would yaw the airplane",
             )
         tw = len(ys) * prop["thrust_max"] / (ac.m * ac.g)
         if not 0.05 <= tw <= 1.5:
-            out.append(
-                Finding(
-                    "warning",
-                    "thrust-weight",
-                    ("propulsion.thrust_max", _f("m")),
-                    f"the engines' thrust over the weight is {tw:.3g}, outside 0.05 to 1.5 (thrust_max is the "
-                    "thrust of one engine, N)",
-                )
+            warn(
+                "thrust-weight",
+                ("propulsion.thrust_max", _f("m")),
+                f"the engines' thrust over the weight is {tw:.3g}, outside 0.05 to 1.5 (thrust_max is the "
+                "thrust of one engine, N)",
             )
         if prop["windmill_drag"] > prop["thrust_max"]:
-            out.append(
-                Finding(
-                    "warning",
-                    "windmill-drag",
-                    ("propulsion.windmill_drag", "propulsion.thrust_max"),
-                    f"a failed engine's drag ({prop['windmill_drag']:.4g} N) exceeds a live engine's thrust "
-                    f"({prop['thrust_max']:.4g} N)",
-                )
+            warn(
+                "windmill-drag",
+                ("propulsion.windmill_drag", "propulsion.thrust_max"),
+                f"a failed engine's drag ({prop['windmill_drag']:.4g} N) exceeds a live engine's thrust "
+                f"({prop['thrust_max']:.4g} N)",
             )
     st = getattr(ac, "stations", None) or {}
     if st and st["pilot_x"] <= st["aft_x"]:
-        out.append(
-            Finding(
-                "warning",
-                "stations",
-                ("stations.pilot_x", "stations.aft_x"),
-                f"the pilot's seat (x = {st['pilot_x']:.3g} m) is not ahead of the last row (x = {st['aft_x']:.3g} "
-                "m): x is positive forward",
-            )
+        warn(
+            "stations",
+            ("stations.pilot_x", "stations.aft_x"),
+            f"the pilot's seat (x = {st['pilot_x']:.3g} m) is not ahead of the last row (x = {st['aft_x']:.3g} "
+            "m): x is positive forward",
         )
     return out
 
 
-#: Modes whose divergence no level of MIL-F-8785C allows (a divergent spiral is allowed a time to double),
-#: with the data that most often cause it.
+# Modes no level of MIL-F-8785C allows to diverge: the clause, and the data to look at.
 _NO_DIVERGENCE = {
     "short-period": ("clause 3.2.2.1.2 (zeta_sp >= 0.15 even at Level 3)", ("Cmalpha", "Cmq", "cg")),
     "dutch-roll": ("clause 3.3.1.1 (zeta_d >= 0 even at Level 3)", ("Cnbeta", "Cnr", "Clbeta")),
@@ -411,10 +357,8 @@ def _repeated_runs(seq, min_len: int = 4) -> list[Finding]:
                 and seq[j + L][0] == seq[j][0]
             ):
                 L += 1
-            if L >= min_len:
-                run = vals[j : j + L]
-                if len({x for x in run if x != 0}) >= 3 and (best is None or L > best[1]):
-                    best = (i, L)
+            if L >= min_len and len({x for x in vals[j : j + L] if x != 0}) >= 3 and (best is None or L > best[1]):
+                best = (i, L)
         if best is None:
             continue
         i, L = best
@@ -430,8 +374,8 @@ def _repeated_runs(seq, min_len: int = 4) -> list[Finding]:
                 "repeated-run",
                 tuple(f"{s}.{k}" for s, k, _ in seq[j : j + L]),
                 f"the {L} values of {second} ({shown}) repeat {first} value for value: a table "
-                "copied over another; the chance that {L} independent coefficients coincide "
-                "is negligible".replace("{L}", str(L)),
+                f"copied over another; the chance that {L} independent coefficients coincide "
+                "is negligible",
             )
         )
     return found

@@ -1,10 +1,9 @@
 """The ``flightdyn`` command line.
 
-``flightdyn SUBCOMMAND AIRCRAFT [--json]`` where AIRCRAFT is a bundled data
-set (``flightdyn list``) or the path of a TOML file.  Every subcommand prints
-a readable table, or with ``--json`` one JSON document.  Bad data, a file
-that cannot be read or written, or a request the data cannot meet print one
-line on stderr and exit 2; ``check`` exits 1 when it finds errors.
+``flightdyn SUBCOMMAND AIRCRAFT [--json]``, AIRCRAFT a bundled data set (``flightdyn list``) or a
+TOML file.  Output is a table, or one JSON document with ``--json``.  Bad data, an unreadable or
+unwritable file, or a request the data cannot meet: one line on stderr, exit 2; ``check`` exits 1
+when it finds errors.
 """
 
 from __future__ import annotations
@@ -12,9 +11,14 @@ from __future__ import annotations
 import argparse
 import errno
 import json
+import math
+import os
+import stat
 import sys
+import warnings
+from pathlib import Path
 
-from .aircraft import DataError, bundled, load
+from .aircraft import DataError, bundled, bundled_path, load
 
 __all__ = ["main", "UsageError"]
 
@@ -23,6 +27,17 @@ EXIT_OK, EXIT_FINDINGS, EXIT_DATA = 0, 1, 2
 
 class UsageError(Exception):
     """A request the command line cannot carry out: printed as one line, exit status 2."""
+
+
+def _number(text, error, ok=lambda x: True):
+    """``float(text)`` if it is finite and ``ok``; else raise :class:`UsageError` with ``error``."""
+    try:
+        x = float(text)
+    except ValueError:
+        x = math.nan
+    if not (math.isfinite(x) and ok(x)):
+        raise UsageError(error)
+    return x
 
 
 def _fmt(x, spec=".4g"):
@@ -57,52 +72,36 @@ def _mode_lines(doc: dict) -> list[str]:
 
 
 def _augmentation(ac, args):
-    """The modes with the yaw damper of ``--yaw-damper [K] [--washout TAU] [--actuator TAU]``, or None.
-
-    Returns ``(modes, description)``; a bad value is a :class:`UsageError`.
-    """
+    """``(modes, description)`` with the ``--yaw-damper`` loop, ``(None, None)`` without; raises :class:`UsageError`."""
     if args.yaw_damper is None:
         if args.washout is not None or args.actuator is not None:
             raise UsageError("--washout and --actuator need --yaw-damper")
         return None, None
-    import math
-
     from . import augmentation as au
-
-    def number(text, option, what):
-        try:
-            x = float(text)
-        except ValueError:
-            raise UsageError(f"{option}: {what}, not '{text}'") from None
-        if not math.isfinite(x):
-            raise UsageError(f"{option}: {what}, not '{text}'")
-        return x
 
     designed = args.yaw_damper == _DESIGN
     if not designed:
-        gain = number(args.yaw_damper, "--yaw-damper", "K must be a number (rad of rudder per rad/s of yaw rate)")
-    taus = {}
-    for key, option, default in (
-        ("washout", "--washout", au.WASHOUT_TAU),
-        ("actuator", "--actuator", au.RUDDER_ACTUATOR_TAU),
-    ):
-        text = getattr(args, key)
-        tau = default if text is None else number(text, option, "TAU must be a time constant in s, 0 or more")
-        if tau < 0:
-            raise UsageError(f"{option}: TAU must be a time constant in s, 0 or more, not '{text}'")
-        taus[key] = tau
-    if designed:  # the design rule, for the airplane in hand
+        text = args.yaw_damper
+        gain = _number(text, f"--yaw-damper: K must be a number (rad of rudder per rad/s of yaw rate), not '{text}'")
+    washout, actuator = (
+        default
+        if text is None
+        else _number(text, f"{option}: TAU must be a time constant in s, 0 or more, not '{text}'", lambda x: x >= 0)
+        for text, option, default in (
+            (args.washout, "--washout", au.WASHOUT_TAU),
+            (args.actuator, "--actuator", au.RUDDER_ACTUATOR_TAU),
+        )
+    )
+    if designed:
         try:
-            gain = au.design_yaw_damper(ac, washout=taus["washout"], actuator=taus["actuator"]).gain
+            gain = au.design_yaw_damper(ac, washout=washout, actuator=actuator).gain
         except au.DesignError as exc:
             raise UsageError(f"--yaw-damper: no gain designed for {ac.name}: {exc}") from None
-    loop = au.yaw_damper(ac, gain, taus["washout"], taus["actuator"])
-    info = {
-        "yaw_damper": {"gain": gain, "washout": taus["washout"], "actuator": taus["actuator"], "designed": designed}
-    }
+    loop = au.yaw_damper(ac, gain, washout, actuator)
+    info = {"yaw_damper": {"gain": gain, "washout": washout, "actuator": actuator, "designed": designed}}
     found = au.augmented_modes(ac, lateral=loop)
     merged = {name: list(m.merged) for name, m in found["lateral"].items() if m is not None and m.merged}
-    if merged:  # branches of the locus the loop joined into one pair: say which
+    if merged:  # roots the loop joined into one pair
         info["yaw_damper"]["merged"] = merged
     return found, info
 
@@ -195,15 +194,11 @@ def _check(ac, args):
             "findings": [f.as_dict() for f in findings],
         }
     else:
-        lines = [ac.name, ""] + [str(f) for f in findings]
-        lines.append(f"{n_err} error(s), {len(findings) - n_err} warning(s)")
-        doc = "\n".join(lines)
+        doc = "\n".join([ac.name, "", *map(str, findings), f"{n_err} error(s), {len(findings) - n_err} warning(s)"])
     return doc, (EXIT_FINDINGS if n_err else EXIT_OK)
 
 
-#: Checked offline: the desktop viewer and the notebook widget need no network; rerun's own browser
-#: viewer (``rerun --serve-web``) starts, but its page asks the internet for fonts, an update check and
-#: telemetry, and it did not open the recording with those requests blocked.
+#: Printed after ``animate``, with FILE.rrd replaced by the first file written.
 WATCH_HINT = (
     "To watch: `rerun FILE.rrd` opens rerun's desktop viewer (installed with the requirements); "
     'in a notebook, `flightdyn.viz.show("FILE.rrd")` shows it inline, offline. (rerun\'s browser '
@@ -213,10 +208,6 @@ WATCH_HINT = (
 
 def _input_file(name_or_path: str):
     """The data file that AIRCRAFT names (a path, or a bundled set's file), or None."""
-    from pathlib import Path
-
-    from .aircraft import bundled_path
-
     path = Path(name_or_path)
     if path.exists():
         return path
@@ -225,11 +216,8 @@ def _input_file(name_or_path: str):
 
 
 def _check_output(path, force: bool, data_file) -> None:
-    """Refuse an output that would lose a file: the data file, anything but a regular file, or an
-    existing file without ``--force``.  Raises :class:`UsageError` naming the file."""
-    import os
-    import stat
-
+    """Raise :class:`UsageError` if ``path`` is a broken link, the data file, not a regular file, exists
+    without ``force``, or cannot be written."""
     try:
         info = path.stat()
     except FileNotFoundError:
@@ -258,8 +246,6 @@ def _check_output(path, force: bool, data_file) -> None:
 
 
 def _animate(ac, args):
-    from pathlib import Path
-
     try:
         from . import recordings, viz
     except ImportError as exc:  # rerun-sdk missing
@@ -359,20 +345,11 @@ def _handling(ac, args):
 
 
 def _angle_deg(text, option):
-    import math
-
-    try:
-        x = float(text)
-    except ValueError:
-        x = math.nan
-    if not (math.isfinite(x) and abs(x) < 90):
-        raise UsageError(f"{option} must be an angle in degrees between -90 and 90, not '{text}'")
-    return math.radians(x)
+    error = f"{option} must be an angle in degrees between -90 and 90, not '{text}'"
+    return math.radians(_number(text, error, lambda x: abs(x) < 90))
 
 
 def _engine_out(ac, args, speed):
-    import math
-
     from .equilibrium import PropulsionError, engine_out
 
     bank = 0.0 if args.bank is None else _angle_deg(args.bank, "trim: --bank")
@@ -386,15 +363,14 @@ def _engine_out(ac, args, speed):
         t = engine_out(ac, n, bank=bank, speed=speed)
     except (PropulsionError, ValueError) as exc:
         raise UsageError(f"trim: {exc}") from None
-    doc = t.as_dict()
     if not t.feasible:
         print(f"flightdyn: error: trim: engine {n} out at {t.speed:.2f} m/s: {t.reason}", file=sys.stderr)
     if args.json:
-        return doc, (EXIT_OK if t.feasible else EXIT_DATA)
+        return t.as_dict(), (EXIT_OK if t.feasible else EXIT_DATA)
     if not t.feasible:
         return None, EXIT_DATA
     deg = math.degrees
-    text = "\n".join(
+    return "\n".join(
         [
             f"{ac.name}: engine {n} out, the others at maximum thrust ({t.thrust_live:.0f} N together), "
             f"steady straight flight at {t.speed:.2f} m/s",
@@ -407,12 +383,9 @@ def _engine_out(ac, args, speed):
             "from the plane of symmetry)",
         ]
     )
-    return text
 
 
 def _vmc(ac, args):
-    import math
-
     from .equilibrium import PropulsionError, vmca
 
     bank = None if args.bank is None else _angle_deg(args.bank, "vmc: --bank")
@@ -420,9 +393,8 @@ def _vmc(ac, args):
         m = vmca(ac, bank=bank)
     except (PropulsionError, ValueError) as exc:
         raise UsageError(f"vmc: {exc}") from None
-    doc = m.as_dict()
     if args.json:
-        return doc
+        return m.as_dict()
     how = "the most favourable bank up to 5 deg" if bank is None else "the bank given"
     return "\n".join(
         [
@@ -441,18 +413,12 @@ def _vmc(ac, args):
 
 
 def _trim(ac, args):
-    import math
-
     from .equilibrium import TrimLimitError, trim
 
     speed = None
     if args.speed is not None:
-        try:
-            speed = float(args.speed)
-        except ValueError:
-            speed = math.nan
-        if not (math.isfinite(speed) and speed > 0):
-            raise UsageError(f"trim: --speed must be a positive true airspeed in m/s, not '{args.speed}'")
+        error = f"trim: --speed must be a positive true airspeed in m/s, not '{args.speed}'"
+        speed = _number(args.speed, error, lambda x: x > 0)
     if args.engine_out is not None:
         if args.surface is not None:
             raise UsageError("trim: --surface is for the longitudinal trim, not with --engine-out")
@@ -482,19 +448,12 @@ def _trim(ac, args):
 
 
 def _turbulence(ac, args):
-    import math
-
     from . import augmentation as au
     from . import turbulence as tb
 
     def number(text, option, what, positive=False):
-        try:
-            x = float(text)
-        except ValueError:
-            x = math.nan
-        if not math.isfinite(x) or (positive and x <= 0) or x < 0:
-            raise UsageError(f"turbulence: {option} must be {what}, not '{text}'")
-        return x
+        error = f"turbulence: {option} must be {what}, not '{text}'"
+        return _number(text, error, lambda x: x > 0 if positive else x >= 0)
 
     height = None if args.height is None else number(args.height, "--height", "a height above ground in m", True)
     leveller = (
@@ -587,27 +546,14 @@ def _turbulence(ac, args):
 
 
 def _list(args):
-    from .aircraft import bundled_path
-
     sets = []
     for name in bundled():
         try:
             ac = load(name)
         except DataError as exc:  # pragma: no cover - a broken bundled file is a bug
             raise UsageError(str(exc)) from None
-        sets.append(
-            {
-                "name": name,
-                "aircraft": ac.name,
-                "h": ac.h,
-                "mach": ac.mach,
-                "V": ac.V,
-                "qbar": ac.qbar,
-                "description": ac.description,
-                "source": ac.source,
-                "file": str(bundled_path(name)),
-            }
-        )
+        shown = {k: getattr(ac, k) for k in ("h", "mach", "V", "qbar", "description", "source")}
+        sets.append({"name": name, "aircraft": ac.name, **shown, "file": str(bundled_path(name))})
     if args.json:
         return {"datasets": sets}
     lines = [f"{'name':<28}{'h m':>8}{'Mach':>7}{'V m/s':>8}  aircraft"]
@@ -753,7 +699,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="K",
         help="hold the wings level, da = -K phi (rad/rad): needed where the spiral diverges (default: none)",
     )
-    from . import recordings as rec  # the registry names the recordings, here as everywhere
+    from . import recordings as rec
 
     an = add(
         "animate", "rerun recordings of the airplane's modes and responses (open them with `rerun FILE.rrd`)", _animate
@@ -788,25 +734,19 @@ def _os_error(exc: OSError) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit status."""
-    import warnings
+    """Run the command line on ``argv`` (default ``sys.argv[1:]``); return the exit status (0, 1 or 2).
 
+    argparse's own usage errors (and ``--help``) raise ``SystemExit`` instead.
+    """
     args = _parser().parse_args(argv)
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            if args.needs_aircraft:
-                ac = load(args.aircraft)
-                result = args.func(ac, args)
-            else:
-                result = args.func(args)
+            result = args.func(load(args.aircraft), args) if args.needs_aircraft else args.func(args)
         for w in caught:  # one line each, without Python's source line
             if not issubclass(w.category, DeprecationWarning):
                 print(f"flightdyn: warning: {w.message}", file=sys.stderr)
-    except DataError as exc:
-        print(f"flightdyn: error: {exc}", file=sys.stderr)
-        return EXIT_DATA
-    except UsageError as exc:
+    except (DataError, UsageError) as exc:
         print(f"flightdyn: error: {exc}", file=sys.stderr)
         return EXIT_DATA
     except OSError as exc:
@@ -821,8 +761,6 @@ def main(argv: list[str] | None = None) -> int:
             print(text)
             sys.stdout.flush()
         except BrokenPipeError:  # `flightdyn modes ... | head -1`: the reader has gone, end quietly
-            import os
-
             devnull = os.open(os.devnull, os.O_WRONLY)
             os.dup2(devnull, sys.stdout.fileno())
     return status

@@ -1,15 +1,10 @@
-"""Dimensional stability and control derivatives (the thesis's Appendix B).
+"""Dimensional stability and control derivatives, in stability axes.
 
-Each dimensional derivative is the linear or angular acceleration produced by
-a unit change of one motion or control variable: the dimensionless
-coefficients of an :class:`~flightdyn.aircraft.Aircraft` multiplied by
-dynamic pressure, area and lengths and divided by the mass or the moment of
-inertia.  The formulas are Roskam's (Part I, Tables 5.1 and 5.4 of the
-1995 printing, reproduced as the thesis's Tables 9 and 10), in stability axes.
-
-Because the moments are divided by the inertias, those must be the inertias
-*in stability axes*: :func:`stability_inertia` rotates body-axis inertias
-through the steady angle of attack first.
+Each is the linear or angular acceleration per unit change of one motion or
+control variable: the coefficients of an :class:`~flightdyn.aircraft.Aircraft`
+times dynamic pressure, area and lengths, over the mass or the stability-axis
+moment of inertia (:func:`stability_inertia`).  Formulas of Roskam, Part I,
+Tables 5.1 and 5.4.
 """
 
 from __future__ import annotations
@@ -81,19 +76,17 @@ LATERAL = tuple(k for k in UNITS if k[0] in "YLN")
 
 
 def inertia_rotation(Ixx: float, Izz: float, Ixz: float, angle: float) -> tuple[float, float, float]:
-    """Rotate the x-z inertias about the y axis.
+    """Rotate the x-z inertias about the y axis, the new x axis ``angle`` (rad) below the old one.
 
-    The new x axis lies ``angle`` below the old one, as the stability x axis
-    lies ``alpha1`` below the body x axis.  With ``Ixz`` the product
-    :math:`\\int xz\\,dm`,
+    With ``Ixz`` the product :math:`\\int xz\\,dm` and :math:`\\alpha` = ``angle``,
 
     .. math::
         I_{xx}' = I_{xx}\\cos^2\\alpha + I_{zz}\\sin^2\\alpha - I_{xz}\\sin 2\\alpha,\\quad
         I_{zz}' = I_{xx}\\sin^2\\alpha + I_{zz}\\cos^2\\alpha + I_{xz}\\sin 2\\alpha,\\quad
         I_{xz}' = \\tfrac12 (I_{xx} - I_{zz})\\sin 2\\alpha + I_{xz}\\cos 2\\alpha .
 
-    ``Iyy`` is unchanged.  Returns ``(Ixx', Izz', Ixz')``.  The arguments
-    may be NumPy arrays (they broadcast), as :mod:`flightdyn.sweep` uses.
+    ``Iyy`` is unchanged.  Returns ``(Ixx', Izz', Ixz')``; the arguments may be
+    arrays (they broadcast).
     """
     c, s = np.cos(angle), np.sin(angle)
     s2, c2 = np.sin(2 * angle), np.cos(2 * angle)
@@ -119,7 +112,7 @@ def stability_inertia(ac: AircraftData) -> dict[str, float]:
 
 
 def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
-    """All dimensional derivatives of the thesis's Tables 9 and 10, SI units.
+    """All dimensional derivatives, SI units, stability axes.
 
     Parameters
     ----------
@@ -136,9 +129,7 @@ def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
 
     Notes
     -----
-    With :math:`\\bar q` the dynamic pressure, :math:`U_1` the speed and
-    the inertias in stability axes, for example
-    :math:`X_u = -\\bar q S (C_{D_u} + 2C_{D_1})/(m U_1)` and
+    For example :math:`X_u = -\\bar q S (C_{D_u} + 2C_{D_1})/(m U_1)`,
     :math:`M_q = \\bar q S \\bar c^2 C_{m_q}/(2 I_{yy} U_1)`.
     """
     q, S, c, b, m, U = ac.qbar, ac.S, ac.cbar, ac.b, ac.m, ac.V
@@ -146,7 +137,7 @@ def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
     Ixx, Iyy, Izz = inertia["Ixx"], inertia["Iyy"], inertia["Izz"]
     qS = q * S
     d = {
-        # longitudinal, Table 9
+        # longitudinal
         "Xu": -qS * (ac.CDu + 2 * ac.CD1) / (m * U),
         "XTu": qS * (ac.CTxu + 2 * ac.CTx1) / (m * U),
         "Xalpha": -qS * (ac.CDalpha - ac.CL1) / m,
@@ -166,7 +157,7 @@ def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
         "Mq": qS * c * c * ac.Cmq / (2 * Iyy * U),
         "Mde": qS * c * ac.Cmde / Iyy,
         "Mih": qS * c * ac.Cmih / Iyy,
-        # lateral-directional, Table 10
+        # lateral-directional
         "Ybeta": qS * ac.Cybeta / m,
         "Yp": qS * b * ac.Cyp / (2 * m * U),
         "Yr": qS * b * ac.Cyr / (2 * m * U),
@@ -195,9 +186,7 @@ def primed_derivatives(ac: AircraftData) -> dict[str, float]:
 
     .. math::
         L_x' = \\frac{L_x + A_1 N_x}{1 - A_1 B_1},\\qquad
-        N_x' = \\frac{N_x + B_1 L_x}{1 - A_1 B_1},
-
-    which solves the coupled moment equations for ``p_dot`` and ``r_dot``.
+        N_x' = \\frac{N_x + B_1 L_x}{1 - A_1 B_1}.
 
     Returns
     -------

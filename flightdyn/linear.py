@@ -1,11 +1,9 @@
 """Linear state-space models of small-perturbation flight.
 
-The equations are those of the thesis's Appendix C after its corrections
-(see the book's errata page), in stability axes about straight, wings-level
-steady flight at speed :math:`U_1` and pitch attitude :math:`\\theta_1 =
-\\gamma_1`.  Written with the derivatives of :mod:`flightdyn.derivatives`
-they take the descriptor form :math:`E\\dot x = A' x + B' u`; the state
-matrices are :math:`A = E^{-1}A'`, :math:`B = E^{-1}B'`.
+Stability axes about straight, wings-level steady flight at speed :math:`U_1`
+and pitch attitude :math:`\\theta_1 = \\gamma_1`, with the derivatives of
+:mod:`flightdyn.derivatives`, in descriptor form :math:`E\\dot x = A' x + B' u`;
+:math:`A = E^{-1}A'`, :math:`B = E^{-1}B'`.
 
 Longitudinal, :math:`x = [u, \\alpha, q, \\theta]`, :math:`u = [\\delta_e, i_h]`:
 
@@ -27,8 +25,7 @@ Lateral-directional, :math:`x = [\\beta, p, r, \\phi]` (and :math:`\\psi`),
     \\dot r - B_1\\dot p &= (N_\\beta + N_{T_\\beta})\\beta + N_p p + N_r r + N_\\delta\\delta\\\\
     \\dot\\phi &= p + r\\tan\\theta_1, \\qquad \\dot\\psi = r/\\cos\\theta_1
 
-States are in SI units: u in m/s, angles in rad, rates in rad/s; the
-controls in rad.
+SI units: u in m/s, angles and controls in rad, rates in rad/s.
 """
 
 from __future__ import annotations
@@ -74,13 +71,7 @@ STATE_UNITS = {
 
 
 def _matrix(rows) -> np.ndarray:
-    """Assemble a matrix from rows of entries that are numbers or arrays.
-
-    Array entries broadcast together; the result has shape
-    ``broadcast_shape + (n_rows, n_cols)`` (just ``(n_rows, n_cols)`` for
-    numbers), so that the same formulas build one matrix or a stack of them
-    (:mod:`flightdyn.sweep`).
-    """
+    """A matrix from rows of numbers or arrays (broadcast): shape ``broadcast_shape + (n_rows, n_cols)``."""
     entries = np.broadcast_arrays(*(np.asarray(e, dtype=float) for row in rows for e in row))
     return np.stack(entries, axis=-1).reshape(entries[0].shape + (len(rows), len(rows[0])))
 
@@ -88,9 +79,8 @@ def _matrix(rows) -> np.ndarray:
 def longitudinal_descriptor(ac: AircraftData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Longitudinal equations as ``(E, A', B')`` with ``E xdot = A' x + B' u``.
 
-    ``ac`` may also be a :class:`~flightdyn.sweep.BatchAircraft` holding
-    arrays; the matrices are then stacked, shape ``(..., 4, 4)`` and
-    ``(..., 4, 2)``.
+    For a :class:`~flightdyn.sweep.BatchAircraft` the matrices are stacked,
+    shape ``(..., 4, 4)`` and ``(..., 4, 2)``.
     """
     d = dimensional_derivatives(ac)
     U, g, th = ac.V, ac.g, ac.theta1
@@ -201,9 +191,7 @@ def _ss(A, B, states, inputs, name):
 
 
 def longitudinal(ac: AircraftData):
-    """Longitudinal model as a :class:`control.StateSpace` with named signals.
-
-    The outputs are the states.
+    """Longitudinal model as a :class:`control.StateSpace` with named signals; outputs are the states.
 
     Examples
     --------
@@ -217,10 +205,9 @@ def longitudinal(ac: AircraftData):
 
 
 def lateral(ac: AircraftData, heading: bool = False):
-    """Lateral-directional model as a :class:`control.StateSpace`.
+    """Lateral-directional model as a :class:`control.StateSpace`; outputs are the states.
 
-    ``heading=True`` adds the heading ψ as a fifth state (it adds a zero
-    eigenvalue: the airplane has no preferred heading).
+    ``heading=True`` adds the heading ψ as a fifth state (and a zero eigenvalue).
     """
     A, B = lateral_matrices(ac, heading)
     states = LATERAL_STATES if heading else LATERAL_STATES[:4]

@@ -1,25 +1,10 @@
-"""The rigid-body equations of motion, once: the ones :mod:`flightdyn.derivation` derives.
+"""The rigid-body equations of motion of :func:`flightdyn.derivation.newton_euler`, compiled.
 
-Step 1 of the derivation (:func:`flightdyn.derivation.newton_euler`) writes
-Newton's and Euler's laws for a rigid airplane with a plane of symmetry,
-gravity resolved through the Euler angles, and the Euler-angle kinematics,
-solved for the rates :math:`\\dot U, \\dots, \\dot\\Psi`; it also resolves the
-body velocity in the earth axes (the position rates).  This module compiles
-exactly those SymPy expressions into a numerical function
-(:func:`sympy.lambdify`, with common subexpressions eliminated), so that the
-simulator of :mod:`flightdyn.nonlinear` integrates the equations the book
-derives, not a second copy typed by hand.
-
-The forces and moments are inputs.  Aerodynamic models
-(:mod:`flightdyn.aerodynamics`) give them as a part that does not depend on
-the rate of change of angle of attack and a part per unit
-:math:`\\dot\\alpha`; because :math:`\\dot\\alpha = (U\\dot W - W\\dot U)/(U^2 +
-W^2)` depends in turn on the accelerations, the equations are implicit in
-:math:`\\dot\\alpha`.  They are linear in it, so :func:`equations` solves for
-it symbolically, once, and the compiled function returns the explicit rates.
-
-The compiled functions are built on first use (SymPy takes about a second)
-and cached.
+The loads are inputs, split into a part without the :math:`\\dot\\alpha` terms
+and a part per unit :math:`\\dot\\alpha` (:mod:`flightdyn.aerodynamics`);
+:math:`\\dot\\alpha = (U\\dot W - W\\dot U)/(U^2 + W^2)` is eliminated
+symbolically, so the rates are explicit.  The compiled functions are built
+with SymPy on first use (about a second) and cached.
 """
 
 from __future__ import annotations
@@ -40,7 +25,7 @@ LOADS = ("X", "Y", "Z", "L", "M", "N")
 
 @lru_cache(maxsize=1)
 def equations() -> dict:
-    """The step-1 equations as SymPy expressions ready to compile.
+    """The equations of ``newton_euler`` as SymPy expressions ready to compile.
 
     Returns
     -------
@@ -118,8 +103,7 @@ def _compiled_navigation() -> Callable:
 def earth_velocity(u, v, w, phi, theta, psi):
     """The body velocity resolved in the earth axes: (north, east, climb) rates, m/s.
 
-    The derivation's ``earth_velocity`` (step 1), compiled for NumPy: the
-    arguments may be arrays (a whole history at once).
+    Velocities in m/s, angles in rad; the arguments may be arrays of one shape (a whole history).
     """
     z = np.zeros_like(np.asarray(u, dtype=float))
     out = _compiled_navigation()([u, v, w, z, z, z, phi, theta, psi])

@@ -1,51 +1,14 @@
 """Atmospheric turbulence: Dryden gusts, the airplane's response to them, and a discrete gust.
 
-The gusts enter the linear models as the controls do, through the derivatives
-(as in Etkin & Reid and MIL-HDBK-1797): the aerodynamics see the airplane's
-motion *relative to the air*, so a gust velocity acts like a motion of the
-airplane of the opposite sign.
+Gust inputs, in stability axes, enter through the derivatives as a motion of the airplane of the
+opposite sign: ``ug`` (m/s, forward), ``vg`` (m/s, right), ``wg`` (m/s, down) and ``pg`` (rad/s).
+Not modelled: :math:`\\dot\\alpha_g`, the gust's travel from wing to tail, ``qg`` and ``rg``.
 
-* ``ug`` (m/s, along the stability x axis): through the speed derivatives,
-  the column of ``u`` (aerodynamic and thrust terms) with its sign changed;
-* ``wg`` (m/s, down): as :math:`\\alpha_g = w_g/U_1` through the
-  angle-of-attack derivatives;
-* ``vg`` (m/s, to the right): as :math:`\\beta_g = v_g/U_1` through the
-  sideslip derivatives;
-* ``pg`` (rad/s): through the roll-rate derivatives (not the kinematic
-  :math:`\\dot\\phi = p`).
-
-Left out: the rate :math:`\\dot\\alpha_g` (the :math:`Z_{\\dot\\alpha}`,
-:math:`M_{\\dot\\alpha}` terms of the gust), the gust's travel time from wing to
-tail, and the rotary gusts ``qg`` and ``rg``.
-
-The spectra are the Dryden forms of MIL-F-8785C, section 3.7.2.2 (one-sided,
-in temporal frequency ω, rad/s, at true airspeed U):
-
-.. math::
-    \\Phi_u(\\omega) &= \\sigma_u^2\\frac{2L_u}{\\pi U}\\frac{1}{1 + (L_u\\omega/U)^2}, \\qquad
-    \\Phi_{v,w}(\\omega) = \\sigma^2\\frac{L}{\\pi U}\\frac{1 + 3(L\\omega/U)^2}{(1 + (L\\omega/U)^2)^2},\\\\
-    \\Phi_p(\\omega) &= \\frac{\\sigma_w^2}{U L_w}\\frac{0.8(\\pi L_w/4b)^{1/3}}{1 + (4b\\omega/\\pi U)^2},
-
-with the scale lengths of MIL-F-8785C (:math:`L_u = L_v = L_w` = 1750 ft above
-2000 ft; :math:`L_w = h`, :math:`L_u = L_v = h/(0.177 + 0.000823h)^{1.2}` below
-1000 ft, h in ft).  MIL-HDBK-1797 writes the v and w spectra with
-:math:`2L` in place of :math:`L` and halves :math:`L_v, L_w`: the same
-spectra.  Mixing the two (1797's lengths in 8785C's formula) halves them.
-
-The forming filters are driven by unit-intensity white noise
-(:math:`E[n(t)n(t+\\tau)] = \\delta(\\tau)`), so that the variance of an output
-is :math:`\\frac{1}{\\pi}\\int_0^\\infty |H(j\\omega)|^2 d\\omega` and the
-steady-state covariance solves :math:`AP + PA^T + BB^T = 0`.
-
-The accelerations are specific forces (what an accelerometer, or a passenger,
-feels), increments from trim, in g, along the stability axes: ``nz`` positive
-up, ``ny`` positive to the right, at the centre of gravity and at the
-stations of the data's ``[stations]`` section (rotated from body to
-stability axes through :math:`\\alpha_1`):
-
-.. math::
-    n_z &= \\frac{U_1(q - \\dot\\alpha) + x\\dot q}{g} - \\theta\\sin\\theta_1, \\qquad
-    n_y = \\frac{U_1(\\dot\\beta + r) + x\\dot r - z\\dot p}{g} - \\phi\\cos\\theta_1.
+The spectra are MIL-F-8785C's Dryden forms (3.7.2.2), one-sided in ω (rad/s), with its scale
+lengths (MIL-HDBK-1797 writes the v and w spectra with 2L and half the lengths).  The forming
+filters are driven by unit-intensity white noise, :math:`E[n(t)n(t+\\tau)] = \\delta(\\tau)`.
+Accelerations are specific-force increments from trim, g, in stability axes: ``nz`` up, ``ny``
+right (``with_accelerations``).
 """
 
 from __future__ import annotations
@@ -96,17 +59,14 @@ __all__ = [
 FT = 0.3048
 KT = 1852.0 / 3600.0
 
-#: The specification's intensity levels (MIL-F-8785C section 3.7.2.3 and Fig. 7): the probability
-#: of exceedance of the intensity at medium and high altitude for each.
+#: Intensity levels and their probability of exceedance at medium and high altitude (MIL-F-8785C 3.7.2.3).
 INTENSITIES = {"light": 1e-2, "moderate": 1e-3, "severe": 1e-5}
 #: The gust inputs, in the order of the forming filters' outputs.
 GUSTS = ("ug", "vg", "wg", "pg")
-#: The wind speed at 20 ft that sets the low-altitude intensity, kt (MIL-F-8785C section 3.7.2.3:
-#: σ_w = 0.1 W20; light 15 kt, moderate 30 kt, severe 45 kt).
+#: Wind speed at 20 ft per intensity, kt: the low-altitude σ_w = 0.1 W20 (MIL-F-8785C 3.7.2.3).
 WIND_AT_20FT_KT = {"light": 15.0, "moderate": 30.0, "severe": 45.0}
-#: MIL-F-8785C Fig. 7, the medium/high-altitude intensity σ (ft/s, the same for u, v and w) against
-#: altitude at each probability of exceedance, as tabulated in JSBSim (JSBSim-Team/jsbsim,
-#: src/models/atmosphere/FGWinds.cpp, the table ``POE_Table``): altitudes (ft) ...
+#: MIL-F-8785C Fig. 7, the medium/high-altitude σ (ft/s, the same for u, v and w), as tabulated in
+#: JSBSim's ``FGWinds.cpp``: altitudes (ft) ...
 POE_ALTITUDES_FT = (
     500.0,
     1750.0,
@@ -127,15 +87,14 @@ POE_SIGMA_FTS = {
     "moderate": (8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0),
     "severe": (15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1),
 }
-#: Below this height (ft) the low-altitude model applies; above :data:`HIGH_ALTITUDE_FT` the
-#: medium/high-altitude one; in between both are interpolated linearly (MIL-F-8785C 3.7.2.1, 3.7.2.3).
+#: Up to this height (ft) the low-altitude model applies; up to :data:`HIGH_ALTITUDE_FT` the two
+#: are interpolated linearly.
 LOW_ALTITUDE_FT = 1000.0
-#: Above this height (ft) the medium/high-altitude model applies alone (see :data:`LOW_ALTITUDE_FT`).
+#: From this height (ft) the medium/high-altitude model applies alone.
 HIGH_ALTITUDE_FT = 2000.0
-#: The scale length above 2000 ft, ft (MIL-F-8785C 3.7.2.1, the Dryden form): L_u = L_v = L_w.
+#: The scale length L_u = L_v = L_w from 2000 ft, ft.
 HIGH_ALTITUDE_SCALE_FT = 1750.0
-#: The height above ground used when the data's altitude is below 10 ft (a sea-level approach data
-#: set): 500 ft, about 1.6 nautical miles from the threshold on a 3° glide path.
+#: The height above ground, ft, used when the data's altitude is below 10 ft.
 DEFAULT_APPROACH_HEIGHT_FT = 500.0
 #: The lowest height the low-altitude formulas are used at, ft.
 LOWEST_HEIGHT_FT = 10.0
@@ -191,15 +150,14 @@ class Dryden:
 
     @property
     def sigma_p(self) -> float:
-        """The standard deviation of the roll gust, rad/s (the integral of :meth:`spectrum` for ``pg``)."""
+        """The standard deviation of the roll gust, rad/s (the root of the integral of :meth:`spectrum`)."""
         Lw, b = self.L_w, self.span
         return self.sigma_w * math.pi * math.sqrt(0.1 / (b * Lw)) * (math.pi * Lw / (4.0 * b)) ** (1.0 / 6.0)
 
     def spectrum(self, gust: str, omega) -> np.ndarray:
         """The one-sided power spectral density of a gust, (m/s)²/(rad/s) or (rad/s)²/(rad/s).
 
-        ``gust`` is one of :data:`GUSTS`; ``omega`` in rad/s.  The integral over
-        0 < ω < ∞ is the variance.
+        ``gust`` is one of :data:`GUSTS`; ``omega`` in rad/s.  Its integral over ω > 0 is the variance.
         """
         w = np.asarray(omega, dtype=float)
         U = self.speed
@@ -224,14 +182,8 @@ class Dryden:
     def filters(self):
         """The forming filters as one :class:`control.StateSpace`.
 
-        Inputs ``white_u, white_v, white_w, white_p`` (unit-intensity white
-        noise); outputs ``ug, vg, wg`` (m/s) and ``pg`` (rad/s):
-
-        .. math::
-            H_u = \\sigma_u\\sqrt{\\frac{2L_u}{U}}\\frac{1}{1 + \\frac{L_u}{U}s}, \\quad
-            H_{v,w} = \\sigma\\sqrt{\\frac{L}{U}}\\frac{1 + \\sqrt3\\frac{L}{U}s}{(1 + \\frac{L}{U}s)^2}, \\quad
-            H_p = \\sigma_w\\sqrt{\\frac{0.8\\pi}{U L_w}}\\Big(\\frac{\\pi L_w}{4b}\\Big)^{1/6}
-                \\frac{1}{1 + \\frac{4b}{\\pi U}s}
+        Inputs ``white_u, white_v, white_w, white_p`` (unit-intensity white noise); outputs
+        ``ug, vg, wg`` (m/s) and ``pg`` (rad/s), each with the PSD :math:`|H|^2/\\pi` = :meth:`spectrum`.
         """
         U = self.speed
         A = np.zeros((6, 6))
@@ -267,12 +219,6 @@ class Dryden:
         )
 
 
-def _intensity(intensity: str) -> str:
-    if intensity not in INTENSITIES:
-        raise ValueError(f"unknown intensity '{intensity}': expected one of {', '.join(INTENSITIES)}")
-    return intensity
-
-
 def _poe_sigma(intensity: str, h_ft: float) -> float:
     """σ of MIL-F-8785C Fig. 7 at ``h_ft``, ft/s, interpolated linearly in the table (held at its ends)."""
     return float(np.interp(h_ft, POE_ALTITUDES_FT, POE_SIGMA_FTS[intensity]))
@@ -284,21 +230,30 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
     Parameters
     ----------
     ac : Aircraft
-        Its true airspeed and span are used, and its altitude as the height
-        above ground unless ``height`` is given.
+        For the true airspeed, the span and (unless ``height`` is given) the height.
     intensity : {"light", "moderate", "severe"}
     height : float, optional
-        Height above ground, m.  Default: the data's altitude; where that is
-        below 10 ft (a sea-level data set) the low-altitude model is used at
-        :data:`DEFAULT_APPROACH_HEIGHT_FT`, with a warning.
+        Height above ground, m, at least 10 ft.  Default: the data's altitude, or
+        :data:`DEFAULT_APPROACH_HEIGHT_FT` where that is below 10 ft.
 
     Returns
     -------
     Dryden
+
+    Raises
+    ------
+    ValueError
+        For an unknown intensity or a ``height`` below 10 ft.
+
+    Warns
+    -----
+    UserWarning
+        When the default approach height replaces the data's altitude.
     """
     import warnings
 
-    intensity = _intensity(intensity)
+    if intensity not in INTENSITIES:
+        raise ValueError(f"unknown intensity '{intensity}': expected one of {', '.join(INTENSITIES)}")
     if height is None:
         h = ac.h
         if h / FT < LOWEST_HEIGHT_FT:
@@ -318,13 +273,12 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
     h_ft = h / FT
     w20 = WIND_AT_20FT_KT[intensity] * KT / FT  # ft/s
     # low altitude (MIL-F-8785C 3.7.2.1 and 3.7.2.3, Figs. 10 and 11)
-    low_L = h_ft / (0.177 + 0.000823 * min(h_ft, LOW_ALTITUDE_FT)) ** 1.2
     low_sw = 0.1 * w20
-    low_su = low_sw / (0.177 + 0.000823 * min(h_ft, LOW_ALTITUDE_FT)) ** 0.4
     if h_ft <= LOW_ALTITUDE_FT:
-        Lu = Lv = low_L
+        d = 0.177 + 0.000823 * h_ft
+        Lu = Lv = h_ft / d**1.2
         Lw = h_ft
-        su = sv = low_su
+        su = sv = low_sw / d**0.4
         sw = low_sw
         regime = "low altitude"
     elif h_ft >= HIGH_ALTITUDE_FT:
@@ -334,8 +288,7 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
     else:  # linear between the two models' values at 1000 and 2000 ft
         f = (h_ft - LOW_ALTITUDE_FT) / (HIGH_ALTITUDE_FT - LOW_ALTITUDE_FT)
         Lu = Lv = Lw = LOW_ALTITUDE_FT + f * (HIGH_ALTITUDE_SCALE_FT - LOW_ALTITUDE_FT)
-        s_low = 0.1 * w20  # at 1000 ft σ_u = σ_w
-        su = sv = sw = s_low + f * (_poe_sigma(intensity, HIGH_ALTITUDE_FT) - s_low)
+        su = sv = sw = low_sw + f * (_poe_sigma(intensity, HIGH_ALTITUDE_FT) - low_sw)  # at 1000 ft σ_u = σ_w
         regime = "interpolated"
     return Dryden(
         intensity=intensity,
@@ -361,12 +314,9 @@ def gust_columns(ac: Aircraft) -> dict[str, tuple[tuple[str, ...], np.ndarray]]:
     Returns
     -------
     dict
-        ``{"longitudinal": (states, G_lon), "lateral": (states, G_lat)}`` with
-        ``G_lon`` of shape (4, 2) for ``ug, wg`` and ``G_lat`` (4, 2) for
-        ``vg, pg``: :math:`\\dot x = Ax + Bu + G[u_g, w_g]^T` (and likewise).
-        Each column is minus the aerodynamic part of the state's column of the
-        descriptor form, solved through :math:`E` (so the :math:`\\dot\\alpha`
-        coupling of the airplane's own response is kept).
+        ``{"longitudinal": (states, G_lon), "lateral": (states, G_lat)}``, ``G_lon`` (4, 2) for
+        ``ug, wg`` and ``G_lat`` (4, 2) for ``vg, pg``: :math:`\\dot x = Ax + Bu + G[u_g, w_g]^T`
+        (and likewise).
     """
     E, Ap, _ = longitudinal_descriptor(ac)
     aero = Ap.copy()
@@ -382,17 +332,19 @@ def gust_columns(ac: Aircraft) -> dict[str, tuple[tuple[str, ...], np.ndarray]]:
 def with_gusts(sys, ac: Aircraft):
     """A linear system of the airplane (bare or with loops) with the gust inputs added.
 
-    ``sys`` is any :class:`control.StateSpace` whose states include the
-    airplane's by name (``u, alpha, q, theta`` and/or ``beta, p, r, phi``), as
-    the models of :mod:`flightdyn.linear` and the loops of
-    :mod:`flightdyn.augmentation` do.  The gusts act on the airplane's states
-    only (the loops' sensors measure the airplane's motion, not the air's).
+    ``sys`` is any :class:`control.StateSpace` whose states include the airplane's by name
+    (``u, alpha, q, theta`` and/or ``beta, p, r, phi``); the gusts act on those states only.
 
     Returns
     -------
     control.StateSpace
         ``sys`` with the inputs ``ug, wg`` (if it has the longitudinal states)
         and ``vg, pg`` (if lateral) appended.
+
+    Raises
+    ------
+    TurbulenceError
+        If ``sys`` has neither set of states.
     """
     labels = list(sys.state_labels)
     cols, names = [], []
@@ -400,8 +352,7 @@ def with_gusts(sys, ac: Aircraft):
         if not all(s in labels for s in states):
             continue
         block = np.zeros((sys.nstates, 2))
-        for i, s in enumerate(states):
-            block[labels.index(s)] = G[i]
+        block[[labels.index(s) for s in states]] = G
         cols.append(block)
         names += ["ug", "wg"] if group == "longitudinal" else ["vg", "pg"]
     if not cols:
@@ -419,8 +370,8 @@ def with_gusts(sys, ac: Aircraft):
     )
 
 
-#: The acceleration outputs, g: normal (up) and lateral (right) at the centre of gravity, the pilot's
-#: seat and the last row.
+#: The acceleration outputs, g: normal (up) and lateral (right) at the centre of gravity and the
+#: data's ``pilot`` and ``aft`` stations.
 ACCELERATIONS = ("nz_cg", "nz_pilot", "nz_aft", "ny_cg", "ny_pilot", "ny_aft")
 #: Every output of :func:`turbulence_model`, in order.
 OUTPUTS = (*LONGITUDINAL_STATES, *LATERAL_STATES[:4], *ACCELERATIONS)
@@ -446,10 +397,17 @@ def _stations(ac: Aircraft) -> dict[str, tuple[float, float]]:
 def with_accelerations(sys, ac: Aircraft):
     """``sys`` with the acceleration outputs of :data:`ACCELERATIONS` appended (those its states allow).
 
-    The accelerations are linear in the state derivative, so their rows are
-    built from the rows of ``sys``'s A and B for the airplane's states; they
-    include the direct feedthrough of the inputs (a gust or a surface changes
-    the lift at once).
+    At the centre of gravity and the data's ``[stations]`` (x forward, z down from it, rotated
+    to stability axes), with direct feedthrough from the inputs:
+
+    .. math::
+        n_z = \\frac{U_1(q - \\dot\\alpha) + x\\dot q}{g} - \\theta\\sin\\theta_1, \\qquad
+        n_y = \\frac{U_1(\\dot\\beta + r) + x\\dot r - z\\dot p}{g} - \\phi\\cos\\theta_1
+
+    Raises
+    ------
+    TurbulenceError
+        If the data have no ``[stations]`` section.
     """
     labels = list(sys.state_labels)
     A, B = np.asarray(sys.A), np.asarray(sys.B)
@@ -465,18 +423,14 @@ def with_accelerations(sys, ac: Aircraft):
     if all(s in labels for s in LONGITUDINAL_STATES):
         ia, iq = labels.index("alpha"), labels.index("q")
         for where, (x, _z) in stations.items():
-            c = (U * (unit("q") - A[ia]) + x * A[iq]) / g - math.sin(th) * unit("theta")
-            d = (-U * B[ia] + x * B[iq]) / g
-            rows_c.append(c)
-            rows_d.append(d)
+            rows_c.append((U * (unit("q") - A[ia]) + x * A[iq]) / g - math.sin(th) * unit("theta"))
+            rows_d.append((-U * B[ia] + x * B[iq]) / g)
             names.append(f"nz_{where}")
     if all(s in labels for s in LATERAL_STATES[:4]):
         ib, ip, ir = labels.index("beta"), labels.index("p"), labels.index("r")
         for where, (x, z) in stations.items():
-            c = (U * (A[ib] + unit("r")) + x * A[ir] - z * A[ip]) / g - math.cos(th) * unit("phi")
-            d = (U * B[ib] + x * B[ir] - z * B[ip]) / g
-            rows_c.append(c)
-            rows_d.append(d)
+            rows_c.append((U * (A[ib] + unit("r")) + x * A[ir] - z * A[ip]) / g - math.cos(th) * unit("phi"))
+            rows_d.append((U * B[ib] + x * B[ir] - z * B[ip]) / g)
             names.append(f"ny_{where}")
     return control.ss(
         A,
@@ -491,23 +445,10 @@ def with_accelerations(sys, ac: Aircraft):
 
 
 def _block_diagonal(parts, name):
-    A = np.zeros((sum(p.nstates for p in parts),) * 2)
-    B = np.zeros((A.shape[0], sum(p.ninputs for p in parts)))
-    C = np.zeros((sum(p.noutputs for p in parts), A.shape[0]))
-    D = np.zeros((C.shape[0], B.shape[1]))
-    i = j = k = 0
-    for p in parts:
-        n, m, q = p.nstates, p.ninputs, p.noutputs
-        A[i : i + n, i : i + n] = p.A
-        B[i : i + n, j : j + m] = p.B
-        C[k : k + q, i : i + n] = p.C
-        D[k : k + q, j : j + m] = p.D
-        i, j, k = i + n, j + m, k + q
+    from scipy.linalg import block_diag
+
     return control.ss(
-        A,
-        B,
-        C,
-        D,
+        *(block_diag(*(np.asarray(getattr(p, m), dtype=float) for p in parts)) for m in "ABCD"),
         states=[s for p in parts for s in p.state_labels],
         inputs=[s for p in parts for s in p.input_labels],
         outputs=[s for p in parts for s in p.output_labels],
@@ -564,26 +505,27 @@ def gust_model(
         :func:`~flightdyn.augmentation.pitch_damper`: ``True`` with its
         default (designed) gain, a number for that gain.
     wings_leveller : float
-        K, rad of aileron per rad of bank, fed back as δa = −Kφ (0: none): a
-        pilot or autopilot keeping the wings level on average, needed where the
-        spiral mode is unstable and the bank would wander without bound.
+        K, rad of aileron per rad of bank, fed back as δa = −Kφ (0: none); where the spiral is
+        unstable the lateral outputs have a steady RMS only with one.
 
     Returns
     -------
     control.StateSpace
         The controls held at trim, the gusts as inputs.
+
+    Raises
+    ------
+    TurbulenceError
+        If the data have no ``[stations]`` section (``with_accelerations``).
     """
     from . import augmentation as au
     from .linear import longitudinal
 
-    if pitch_damper is False:
-        lon = longitudinal(ac)
-    else:
-        lon = au.pitch_damper(ac, None if pitch_damper is True else float(pitch_damper))
-    if yaw_damper is False:
-        lat = lateral(ac)
-    else:
-        lat = au.yaw_damper(ac, None if yaw_damper is True else float(yaw_damper))
+    def closed(bare, damper, gain):
+        return bare(ac) if gain is False else damper(ac, None if gain is True else float(gain))
+
+    lon = closed(longitudinal, au.pitch_damper, pitch_damper)
+    lat = closed(lateral, au.yaw_damper, yaw_damper)
     if wings_leveller:
         lat = _bank_hold(lat, float(wings_leveller))
     lon = with_accelerations(with_gusts(lon, ac), ac)
@@ -591,9 +533,7 @@ def gust_model(
     lon = subsystem(lon, ("ug", "wg"), [*LONGITUDINAL_STATES, *(a for a in ACCELERATIONS if a.startswith("nz"))], "lon")
     lat = subsystem(lat, ("vg", "pg"), [*LATERAL_STATES[:4], *(a for a in ACCELERATIONS if a.startswith("ny"))], "lat")
     sys = _block_diagonal([lon, lat], "airplane in gusts")
-    order_in = ["ug", "wg", "vg", "pg"]
-    order_out = list(OUTPUTS)
-    return subsystem(sys, order_in, order_out, "airplane in gusts")
+    return subsystem(sys, ["ug", "wg", "vg", "pg"], list(OUTPUTS), "airplane in gusts")
 
 
 def turbulence_model(
@@ -625,6 +565,11 @@ def turbulence_model(
         Inputs ``white_u, white_v, white_w, white_p``; outputs
         :data:`OUTPUTS` (states in m/s, rad, rad/s; accelerations in g) and
         the gusts ``ug, vg, wg, pg``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`dryden` and :func:`gust_model` (``TurbulenceError`` without ``[stations]``).
     """
     dr = turbulence if turbulence is not None else dryden(ac, intensity, height)
     plant = gust_model(ac, yaw_damper=yaw_damper, pitch_damper=pitch_damper, wings_leveller=wings_leveller)
@@ -652,11 +597,6 @@ def turbulence_model(
 # --------------------------------------------------------------------------
 # Statistics
 # --------------------------------------------------------------------------
-def _unstable(sys) -> list[complex]:
-    lam = np.linalg.eigvals(np.asarray(sys.A))
-    return [complex(x) for x in lam if x.real >= 0.0]
-
-
 def covariance(sys) -> np.ndarray:
     """The steady-state covariance of the state under unit-intensity white noise: AP + PA' + BB' = 0.
 
@@ -667,7 +607,7 @@ def covariance(sys) -> np.ndarray:
     """
     from scipy.linalg import solve_continuous_lyapunov
 
-    bad = _unstable(sys)
+    bad = [complex(x) for x in np.linalg.eigvals(np.asarray(sys.A)) if x.real >= 0.0]
     if bad:
         roots = ", ".join(f"{z.real:+.4g}{z.imag:+.4g}j" for z in bad)
         raise TurbulenceError(
@@ -692,14 +632,13 @@ def _needed(sys) -> np.ndarray:
 def _reduced(sys):
     """``sys`` without the states its outputs do not depend on (so that an unrelated unstable root does not matter)."""
     keep = _needed(sys)
-    labels = [sys.state_labels[i] for i in keep]
     A, B, C = np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C)
     return control.ss(
         A[np.ix_(keep, keep)],
         B[keep],
         C[:, keep],
         sys.D,
-        states=labels,
+        states=[sys.state_labels[i] for i in keep],
         inputs=list(sys.input_labels),
         outputs=list(sys.output_labels),
         name=sys.name,
@@ -709,10 +648,15 @@ def _reduced(sys):
 def rms(sys) -> dict[str, float]:
     """The RMS of every output of a system driven by unit-intensity white noise (Lyapunov equation).
 
-    ``sys`` must have no direct feedthrough from the noise (the forming
-    filters are strictly proper).  Only the states the outputs depend on are
-    kept, so the longitudinal outputs of :func:`turbulence_model` have an RMS
-    even where the lateral motion is unstable.
+    Only the states the outputs depend on are kept: with an unstable spiral the longitudinal
+    outputs of :func:`turbulence_model`, selected alone (``select_outputs``), still have an RMS.
+
+    Raises
+    ------
+    ValueError
+        If an output has direct feedthrough from the noise.
+    TurbulenceError
+        If a root the outputs depend on is not stable.
     """
     if np.any(np.asarray(sys.D)):
         raise ValueError("the outputs have direct feedthrough from white noise: their variance is infinite")
@@ -726,12 +670,9 @@ def rms(sys) -> dict[str, float]:
 def sampling_error(sys, duration: float) -> dict[str, float]:
     """The relative standard error of an RMS estimated from a record of ``duration`` s.
 
-    For a Gaussian output with autocovariance R(τ), the variance of the
-    sample variance over a long record of length T is
-    :math:`(4/T)\\int_0^\\infty R(\\tau)^2 d\\tau`; with
-    :math:`R(\\tau) = c^T e^{A\\tau}Pc` the integral is :math:`c^TXc` where
-    :math:`AX + XA^T + (Pc)(Pc)^T = 0`.  The RMS's relative error is half the
-    variance's.
+    For Gaussian outputs and a long record of length T:
+    :math:`\\frac{1}{2}\\sqrt{(4/T)\\int_0^\\infty R(\\tau)^2 d\\tau}/\\sigma^2`, R the output's
+    autocovariance (unit-intensity white noise in, as for ``rms``).
     """
     from scipy.linalg import solve_continuous_lyapunov
 
@@ -756,10 +697,6 @@ def frequency_response(sys, omega) -> np.ndarray:
     return np.einsum("ik,wkj->wij", C, X) + D[None]
 
 
-def _grid(lo: float = 1e-6, hi: float = 1e5, n: int = 24001) -> np.ndarray:
-    return np.geomspace(lo, hi, n)
-
-
 def psd(plant, turbulence: Dryden, omega) -> dict[str, np.ndarray]:
     """The one-sided PSD of every output of the gust model: Σ over the gusts of :math:`|H|^2 \\Phi_{gust}`.
 
@@ -779,7 +716,7 @@ def rms_by_spectrum(plant, turbulence: Dryden, omega=None) -> dict[str, float]:
     The integral is the trapezoidal rule on a logarithmic grid (default 10⁻⁶
     to 10⁵ rad/s, 24,001 points), in :math:`\\ln\\omega`.
     """
-    w = _grid() if omega is None else np.asarray(omega, dtype=float)
+    w = np.geomspace(1e-6, 1e5, 24001) if omega is None else np.asarray(omega, dtype=float)
     S = psd(plant, turbulence, w)
     lnw = np.log(w)
     return {k: float(math.sqrt(np.trapezoid(v * w, lnw))) for k, v in S.items()}
@@ -788,10 +725,8 @@ def rms_by_spectrum(plant, turbulence: Dryden, omega=None) -> dict[str, float]:
 def simulate(sys, duration: float, dt: float, seed: int):
     """A time history of ``sys`` driven by sampled white noise.
 
-    The noise is held over each step (zero-order hold) with variance 1/dt,
-    so that its intensity is 1 whatever the step; the system is discretised
-    exactly for a held input.  The record starts from rest; discard the first
-    seconds (a few of the slowest time constants) before taking statistics.
+    The noise is held over each step with variance 1/dt (unit intensity), the system discretised
+    exactly for a held input.  The record starts from rest.
 
     Parameters
     ----------
@@ -800,8 +735,7 @@ def simulate(sys, duration: float, dt: float, seed: int):
     duration, dt : float
         Length and step, s.
     seed : int
-        The seed of the noise (numpy's default generator): the same seed
-        gives the same history.
+        The seed of the noise (numpy's default generator).
 
     Returns
     -------
@@ -843,19 +777,16 @@ def one_minus_cosine(t, speed: float, gradient: float, amplitude: float) -> np.n
     return np.where(inside, 0.5 * amplitude * (1.0 - np.cos(np.pi * s / gradient)), 0.0)
 
 
-#: The derived gust velocity U_de of the Pratt–Walker rule (14 CFR 25.341 before Amendment 25-86 of
-#: 1996): 50 ft/s equivalent airspeed at the design cruising speed from sea level to 20,000 ft.
+#: The derived gust velocity U_de of the Pratt–Walker rule, ft/s equivalent airspeed.
 PRATT_WALKER_UDE_FTS = 50.0
 
 
 def gust_load(ac: Aircraft, amplitude: float, gradient: float, *, duration: float = 20.0, dt: float = 0.01):
     """The incremental load factor of the linear model flying through a vertical 1-cosine gust.
 
-    ``amplitude`` is the peak gust velocity, m/s true airspeed (up-gust
-    positive: ``wg`` is its negative), ``gradient`` the distance to the peak,
-    m.  Returns ``(t, nz_cg)``: the increment of the normal load factor at the
-    centre of gravity, g, from the exact discretisation of the longitudinal
-    gust model (controls fixed).
+    ``amplitude`` is the peak gust velocity, m/s true airspeed, up positive (``wg`` is its
+    negative); ``gradient`` the distance to the peak, m.  Returns ``(t, nz_cg)``: times, s, and
+    the normal load factor increment at the centre of gravity, g, controls fixed.
     """
     plant = subsystem(gust_model(ac), ("wg",), ("nz_cg",), "wg -> nz")
     t = np.arange(0.0, duration + dt / 2, dt)
@@ -867,13 +798,10 @@ def gust_load(ac: Aircraft, amplitude: float, gradient: float, *, duration: floa
 def pratt_walker(ac: Aircraft, ude: float = PRATT_WALKER_UDE_FTS * FT, chord: float | None = None) -> dict[str, float]:
     """The Pratt–Walker gust load formula: :math:`\\Delta n = \\rho_0 U_{de} V_e C_{L_\\alpha} K_g / (2W/S)`.
 
-    ``ude`` is the derived gust velocity, m/s equivalent airspeed.  The
-    alleviation factor :math:`K_g = 0.88\\mu_g/(5.3 + \\mu_g)` with the mass
-    ratio :math:`\\mu_g = 2(W/S)/(\\rho c C_{L_\\alpha} g)` is the peak of the
-    plunging airplane's response to a 1-cosine gust 25 chords long, with the
-    lift's unsteady growth (Pratt & Walker, NACA Report 1206, 1954).  The
-    rule's chord ``c`` is the mean geometric chord, S/b, the default.  Returns ``dn``, ``Kg``, ``mu``,
-    the true gust velocity ``u_true`` (m/s) and the unalleviated ``dn_sharp``.
+    ``ude`` is the derived gust velocity, m/s equivalent airspeed; ``chord`` c, m, defaults to
+    S/b.  :math:`K_g = 0.88\\mu_g/(5.3 + \\mu_g)`, :math:`\\mu_g = 2(W/S)/(\\rho c C_{L_\\alpha} g)`.
+    Returns ``dn``, ``Kg``, ``mu``, the true gust velocity ``u_true`` (m/s) and the unalleviated
+    ``dn_sharp`` (:math:`K_g = 1`).
     """
     from .atmosphere import isa
 
