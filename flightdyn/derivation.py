@@ -46,6 +46,7 @@ __all__ = [
     "small_angle_expr",
     "linearise",
     "linearise_expr",
+    "tidy",
     "wings_level",
     "stability_axes",
     "wind_axes",
@@ -355,8 +356,8 @@ _COLLECT = [getattr(_S, n + "dot") for n in (*_MOTION, "alpha", "beta")] + [
 ]
 
 
-def _tidy(expr: sp.Expr) -> sp.Expr:
-    """Collect a linear expression by the motion variables; tidy each coefficient."""
+def tidy(expr: sp.Expr) -> sp.Expr:
+    """A linear expression collected by the motion variables, each coefficient tidied (``1 + tan²`` as ``1/cos²``)."""
     expr = sp.expand(expr)
     parts = sp.collect(expr, _COLLECT, evaluate=False)
     out = []
@@ -382,7 +383,7 @@ def linearise(step: Step) -> Step:
     eqs, steady = {}, {}
     for k, e in step.equations.items():
         steady[k] = _eq(linearise_expr(e.lhs, 0), linearise_expr(e.rhs, 0))
-        eqs[k] = _eq(_tidy(linearise_expr(e.lhs)), _tidy(linearise_expr(e.rhs)))
+        eqs[k] = _eq(tidy(linearise_expr(e.lhs)), tidy(linearise_expr(e.rhs)))
     return Step("linear", eqs, steady=steady)
 
 
@@ -402,7 +403,7 @@ LATERAL_VARIABLES = frozenset(
 
 def _substituted(step: Step, sub: dict, name: str) -> Step:
     """``step`` with ``sub`` in every equation (tidied) and every steady equation."""
-    out = step.map(lambda e: _tidy(e.xreplace(sub)), name)
+    out = step.map(lambda e: tidy(e.xreplace(sub)), name)
     return replace(out, steady={k: _eq(e.lhs.xreplace(sub), e.rhs.xreplace(sub)) for k, e in step.steady.items()})
 
 
@@ -628,12 +629,12 @@ def state_space(step: Step) -> dict:
         rhs = sp.expand(e.rhs.xreplace(sub) / norm[k])
         if k in ixz:
             lhs, rhs = lhs.subs(s.Ixz, ixz[k]), rhs.subs(s.Ixz, ixz[k])
-        eqs[k] = _eq(_tidy(lhs), _tidy(rhs))
+        eqs[k] = _eq(tidy(lhs), tidy(rhs))
     # kinematics solved for the Euler rates
     kin = sp.solve([residual(step[k]) for k in "pqr"], [s.phidot, s.thetadot, s.psidot], dict=True)[0]
     for k, var in (("theta", s.thetadot), ("phi", s.phidot), ("psi", s.psidot)):
         rhs = sp.expand(sp.trigsimp(kin[var]))
-        eqs[k] = _eq(var, _tidy(rhs))
+        eqs[k] = _eq(var, tidy(rhs))
 
     def form(name, keys, states, inputs, tidy):
         symbols = [tuple(getattr(s, n) for n in names) for names in (states, inputs)]

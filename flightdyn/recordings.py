@@ -2,7 +2,7 @@
 
 A recording is a :class:`Scene`: airplanes with their attitude and position over time in earth
 axes (north, east, down), and time plots.  :mod:`flightdyn.viz` logs a scene to rerun;
-:func:`still` draws one frame with matplotlib.
+:func:`flightdyn.airframe.draw` draws one frame with matplotlib.
 
 :data:`RECORDINGS` holds the modes and control responses any airplane has.  A mode starts the
 linear model on the real part of the mode's eigenvector, scaled to :data:`PEAK_ATTITUDE_DEG`, and
@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 import numpy as np
+from scipy.integrate import cumulative_trapezoid
 
 from .aircraft import Aircraft
 from .airframe import FUSELAGE_LENGTH, fuselage_length
@@ -44,8 +45,11 @@ __all__ = [
     "scene",
     "comparison_scene",
     "comparison_positions",
-    "still",
     "magnification",
+    "magnification_text",
+    "mode_summary",
+    "find_mode",
+    "playback_samples",
 ]
 
 #: The largest attitude angle (the magnitude of φ, θ or ψ) reached in a mode recording, deg.
@@ -170,7 +174,8 @@ class Motion:
         return Rotation.from_euler("ZYX", self.euler()).as_quat()
 
 
-def _figures_text(mode: Mode) -> str:
+def mode_summary(mode: Mode) -> str:
+    """The mode's figures in one line of text, three significant digits (e.g. ``"ωn 1.14 rad/s, ζ 0.468, T 6.2 s"``)."""
     parts = []
     if mode.wn is not None:
         parts += [f"ωn {mode.wn:.3g} rad/s", f"ζ {mode.zeta:.3g}", f"T {mode.period:.3g} s"]
@@ -180,7 +185,14 @@ def _figures_text(mode: Mode) -> str:
     return ", ".join(parts)
 
 
-def _find_mode(ac: Aircraft, name: str) -> Mode:
+def find_mode(ac: Aircraft, name: str) -> Mode:
+    """The airplane's mode ``name`` (a key of :data:`flightdyn.modes.MODES`).
+
+    Raises
+    ------
+    ValueError
+        If the airplane has no such separate mode (a roll-spiral pair has neither).
+    """
     found = modes(ac)[MODES[name].group].get(name)
     if found is None:
         raise ValueError(
@@ -197,19 +209,15 @@ def _input_signal(t: np.ndarray, shape: str, amplitude: float, start: float, wid
     return u
 
 
-def _integral(t: np.ndarray, rate: np.ndarray) -> np.ndarray:
-    return np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(t))])
-
-
 def _offsets(ac: Aircraft, t: np.ndarray, states: dict, longitudinal_motion: bool) -> np.ndarray:
     """Offsets from the steady path, earth axes (along, sideways, down), m: linear kinematics."""
     zero = np.zeros_like(t)
     U, th1 = ac.V, ac.theta1
     if longitudinal_motion:
-        along = _integral(t, states["u"] * math.cos(th1))
-        down = -_integral(t, U * (states["theta"] - states["alpha"]) * math.cos(th1))
+        along = cumulative_trapezoid(states["u"] * math.cos(th1), t, initial=0.0)
+        down = -cumulative_trapezoid(U * (states["theta"] - states["alpha"]) * math.cos(th1), t, initial=0.0)
         return np.column_stack([along, zero, down])
-    side = _integral(t, U * (states["psi"] * math.cos(th1) + states["beta"]))
+    side = cumulative_trapezoid(U * (states["psi"] * math.cos(th1) + states["beta"]), t, initial=0.0)
     return np.column_stack([zero, side, zero])
 
 
@@ -255,7 +263,7 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
     inputs: dict[str, np.ndarray] = {}
     mode = None
     if rec.kind == "mode":
-        mode = _find_mode(ac, rec.mode)
+        mode = find_mode(ac, rec.mode)
         start = mode.initial_state(1.0)
         unit = np.array([start.get(s, 0.0) for s in states])
         first = control.initial_response(sys, T=t, X0=unit).states
@@ -263,11 +271,11 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
         x0 = scale * unit
         x = control.initial_response(sys, T=t, X0=x0).states
         ref = TEXT[mode.reference]
-        title = f"{rec.title}: {_figures_text(mode)} ({rec.playing})"
+        title = f"{rec.title}: {mode_summary(mode)} ({rec.playing})"
         description = (
             f"## {rec.title}\n\n"
             f"Eigenvalue {mode.eigenvalue.real:.5f} ± {abs(mode.eigenvalue.imag):.5f}i 1/s; "
-            f"{_figures_text(mode)}.\n\n"
+            f"{mode_summary(mode)}.\n\n"
             f"Starts on the real part of the eigenvector normalised to {ref} = 1, scaled by "
             f"{math.degrees(scale):.3g}° so that the largest attitude angle reached is {peak_deg:g}°; "
             f"{ref}(0) = {math.degrees(x0[states.index(mode.reference)]):.3g}°. The other states keep their "
@@ -450,7 +458,8 @@ def magnification(largest: float, length: float = FUSELAGE_LENGTH) -> float:
     return float(nice * 10**exp)
 
 
-def _factor_text(k: float) -> str:
+def magnification_text(k: float) -> str:
+    """A magnification factor as printed in titles: ``"×20"``, or ``"×0.5 (1/2 of true size)"``."""
     return f"×{k:g}" if k >= 1 else f"×{k:g} (1/{1 / k:g} of true size)"
 
 
@@ -482,7 +491,7 @@ def _motion_scene(ac: Aircraft, rec: Recording) -> Scene:
         m.description + "\n\nEarth axes: N (initial heading), E, D. Body axes: the model's stability "
         f"axes, fixed in the airplane; the fuselage datum is {math.degrees(ac.alpha):.3g}° (α1) above x. "
         "The faint twin flies the steady path; the airplane is drawn at its offset from that path "
-        f"(along it, sideways and in height) magnified {_factor_text(k)}, so that the change of flight "
+        f"(along it, sideways and in height) magnified {magnification_text(k)}, so that the change of flight "
         "path shows; the trail is the path of its nose and wing tips."
     )
     return Scene(
@@ -500,7 +509,7 @@ def _motion_scene(ac: Aircraft, rec: Recording) -> Scene:
     )
 
 
-def _sampled(t: np.ndarray, speedup: float) -> np.ndarray:
+def playback_samples(t: np.ndarray, speedup: float) -> np.ndarray:
     """Indices of the samples of ``t`` shown: about every ``speedup / VIEWER_RATE`` s of simulated time."""
     dt = float(np.median(np.diff(t)))
     step = max(1, int(round(speedup / VIEWER_RATE / dt)))
@@ -591,7 +600,7 @@ def comparison_scene(
     for k, x in hist.items():
         if x.shape != (12, len(t)):
             raise ValueError(f"history '{k}' has shape {x.shape}; expected (12, {len(t)})")
-    idx = _sampled(t, speedup)
+    idx = playback_samples(t, speedup)
     positions = comparison_positions(hist, follow)
     aircraft = dict(aircraft or {})
     stations = dict(stations or {})
@@ -724,72 +733,3 @@ def _recording(registry: Mapping[str, Recording], name: str) -> Recording:
     if name not in registry:
         raise ValueError(f"unknown recording '{name}': expected one of {', '.join(registry)}")
     return registry[name]
-
-
-# --------------------------------------------------------------------------
-# A still picture of a scene
-# --------------------------------------------------------------------------
-def still(sc: Scene, path=None, *, index: int | None = None, width: float = 8.0, height: float = 4.6):
-    """Draw one frame of a scene with matplotlib: by default the largest excursion.
-
-    Parameters
-    ----------
-    sc : Scene
-    path : path-like, optional
-        Write a PNG there (and close the figure).
-    index : int, optional
-        The sample to draw (default :meth:`Scene.frame_of_largest_excursion`).
-    width, height : float
-        Figure size, inches.
-
-    Returns
-    -------
-    matplotlib.figure.Figure or pathlib.Path
-        The figure, or ``path`` when one is given.
-    """
-    from pathlib import Path
-
-    import matplotlib
-    from scipy.spatial.transform import Rotation
-
-    from .airframe import draw
-
-    if path is not None:
-        matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    k = sc.frame_of_largest_excursion() if index is None else index
-    fig = plt.figure(figsize=(width, height))
-    ax = fig.add_subplot(projection="3d", computed_zorder=False)
-    here = np.array([b.position[k] for b in sc.bodies])
-    centre = 0.5 * (here.min(axis=0) + here.max(axis=0))
-    r = 0.5 * float(np.max(here.max(axis=0) - here.min(axis=0))) + 0.45 * max(
-        fuselage_length(sc.bodies[0].aircraft), sc.bodies[0].aircraft.b
-    )
-    for body in sc.bodies:
-        rot = Rotation.from_euler("ZYX", body.euler[k])
-        if body.trail:
-            tip = body.position[: k + 1]
-            ax.plot(tip[:, 0], tip[:, 1], -tip[:, 2], color="0.55", lw=0.8)
-        colour = None if body.style == "solid" else (np.asarray(GHOST if body.style == "ghost" else TWIN) / 255.0)
-        draw(ax, body.aircraft, rot, body.position[k], alpha=0.35 if body.style == "twin" else 1.0, colour=colour)
-    ax.set_xlim(centre[0] - r, centre[0] + r)
-    ax.set_ylim(centre[1] - r, centre[1] + r)
-    ax.set_zlim(-centre[2] - 0.5 * r, -centre[2] + 0.5 * r)
-    ax.set_box_aspect((2, 2, 1))
-    ax.view_init(elev=22, azim=-128)
-    drawn = "m, as drawn" if sc.magnified != 1 else "m"
-    ax.set_xlabel(f"north, {drawn}")
-    ax.set_ylabel(f"east, {drawn}")
-    ax.set_zlabel(f"up, {drawn}")
-    title = f"{sc.title.split(' (')[0]}, t = {sc.t[k]:.1f} s"
-    if sc.magnified != 1:
-        title += f"\noffsets from the steady path (faint twin) drawn {_factor_text(sc.magnified)}"
-    ax.set_title(title, fontsize=10)
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.88 if sc.magnified != 1 else 0.95)
-    if path is None:
-        return fig
-    path = Path(path)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path

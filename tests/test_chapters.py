@@ -244,12 +244,56 @@ def test_the_package_knows_nothing_of_the_book_s_layer():
             assert build not in text, (path.name, build)
 
 
+def _private_uses(source: str) -> list[str]:
+    """The private flightdyn names a piece of Python imports or reads: ``from flightdyn.x import _y``
+    (on one line or many), or ``alias._y`` where ``alias`` is flightdyn or one of its modules."""
+    import ast
+
+    tree = ast.parse(source)
+    aliases, found = set(), []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            aliases |= {a.asname or a.name for a in node.names if a.name.split(".")[0] == "flightdyn"}
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "flightdyn":
+            for a in node.names:
+                if a.name.startswith("_"):
+                    found.append(f"{node.module}.{a.name}")
+                aliases.add(a.asname or a.name)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases:
+            if node.attr.startswith("_") and not node.attr.startswith("__"):
+                found.append(f"{node.value.id}.{node.attr}")
+    return found
+
+
+def test_the_private_name_finder_sees_every_form():
+    sample = (
+        "import flightdyn as fd\nfrom flightdyn import equilibrium as eq\n"
+        "from flightdyn.recordings import (\n    Scene,\n    _sampled,\n)\n"
+        "x = fd._LAZY\ny = eq._solve(1)\nz = fd.__version__\nw = other._private\n"
+    )
+    assert _private_uses(sample) == ["flightdyn.recordings._sampled", "fd._LAZY", "eq._solve"]
+
+
 def test_the_book_s_layer_uses_only_the_package_s_public_names():
-    """book/_ext calls flightdyn as any user would: no private name imported or called."""
-    private = re.compile(r"from flightdyn[\w.]* import [^\n]*\b_[a-z]\w*|\b(?:fd|eq|nl|au|tb|hq|ev|tr|viz)\._[a-z]\w*")
+    """book/_ext calls flightdyn as any user would: no private name imported or read."""
     for path in (ROOT / "book" / "_ext").glob("*.py"):
-        found = private.findall(path.read_text(encoding="utf-8"))
-        assert not found, (path.name, found)
+        assert not _private_uses(path.read_text(encoding="utf-8")), path.name
+
+
+def test_a_chapter_s_visible_code_uses_only_the_package_s_public_names():
+    """What a reader sees and copies calls flightdyn's public names only, and nothing of the book's layer."""
+    for path in sorted((ROOT / "book").glob("*.ipynb")):
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        shown = [
+            "".join(c["source"])
+            for c in cells
+            if c["cell_type"] == "code"
+            and not {"remove-input", "remove-cell", "hide-input"} & set(c.get("metadata", {}).get("tags", []))
+        ]
+        for source in shown:
+            assert not _private_uses(source), (path.name, source[:80])
+            assert "_ext" not in source and "book." not in source, (path.name, source[:80])
 
 
 def test_a_glued_number_that_is_rounding_noise_is_refused():

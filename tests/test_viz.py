@@ -28,6 +28,7 @@ from flightdyn.airframe import FUSELAGE_LENGTH, airframe  # noqa: E402
 from flightdyn.cli import main  # noqa: E402
 from flightdyn.linear import lateral_matrices, longitudinal_matrices  # noqa: E402
 
+from conftest import tool  # noqa: E402
 from rrd import read_entity  # noqa: E402
 
 LONGITUDINAL = ("short-period", "phugoid", "elevator-step")
@@ -250,7 +251,7 @@ def test_still_shows_the_chosen_moment_and_is_written(ac, tmp_path):
     ph = recordings.scene(ac, "phugoid")
     period = fd.longitudinal_modes(ac)["phugoid"].period
     assert 0.25 * period < ph.t[ph.frame_of_largest_excursion()] < 0.75 * period
-    out = recordings.still(ph, tmp_path / "phugoid.png")
+    out = tool("recordings").still(ph, tmp_path / "phugoid.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 20_000
 
 

@@ -450,7 +450,7 @@ def compare(key: str) -> Comparison:
     if agree:
         diff = sp.Integer(0)
     else:
-        diff = dv._tidy(diff) if not diff.has(sp.sin, sp.cos, sp.tan) else sp.trigsimp(diff)
+        diff = dv.tidy(diff) if not diff.has(sp.sin, sp.cos, sp.tan) else sp.trigsimp(diff)
     return Comparison(
         key, printed, derived, diff, agree, dv.dimensionally_consistent(printed), dv.dimensionally_consistent(derived)
     )

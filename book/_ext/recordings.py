@@ -20,21 +20,25 @@ from collections.abc import Mapping
 from types import MappingProxyType
 
 import numpy as np
+from scipy.integrate import cumulative_trapezoid
 
 from flightdyn.aircraft import Aircraft
+from flightdyn.airframe import draw, fuselage_length
 from flightdyn.linear import LATERAL_STATES, LONGITUDINAL_STATES, lateral
 from flightdyn.recordings import (
+    GHOST,
     PAIR_COLOURS,
+    TWIN,
     VIEWER_RATE,
     Plot,
     Recording,
     Scene,
-    _figures_text,
-    _find_mode,
-    _integral,
-    _sampled,
     comparison_positions,
     comparison_scene,
+    find_mode,
+    magnification_text,
+    mode_summary,
+    playback_samples,
 )
 from flightdyn.recordings import RECORDINGS as _AIRPLANE_RECORDINGS
 from flightdyn.recordings import scene as airplane_scene
@@ -46,6 +50,7 @@ __all__ = [
     "scene",
     "turbulence_histories",
     "engine_failure",
+    "still",
 ]
 
 
@@ -141,7 +146,7 @@ def _dutch_roll_pair_scene(ac: Aircraft, rec: Recording) -> Scene:
     histories, drawn, lines = {}, {}, []
     for name, east, where in zip(DUTCH_ROLL_PAIR, (-45.0, 45.0), ("approach, sea level", "high cruise, 40,000 ft")):
         data = load(name)
-        dr = _find_mode(data, "dutch-roll")
+        dr = find_mode(data, "dutch-roll")
         start = dr.initial_state(math.radians(DUTCH_ROLL_PAIR_BETA_DEG))
         x0 = [start.get(s, 0.0) for s in LATERAL_STATES]
         z = control.initial_response(lateral(data, heading=True), T=t, X0=x0).states
@@ -154,7 +159,7 @@ def _dutch_roll_pair_scene(ac: Aircraft, rec: Recording) -> Scene:
         histories[label], drawn[label] = x, data
         ratio = abs(dr.shape["phi"] / dr.shape["beta"])
         lines.append(
-            f"**{label}** ({data.name}): {_figures_text(dr)}; |φ/β| = {ratio:.2f}; "
+            f"**{label}** ({data.name}): {mode_summary(dr)}; |φ/β| = {ratio:.2f}; "
             f"largest bank {math.degrees(np.max(np.abs(phi))):.1f}°."
         )
     description = (
@@ -230,7 +235,7 @@ def _damped_dutch_roll_scene(ac: Aircraft, rec: Recording) -> Scene:
         pert[label] = {s: np.asarray(z[i]) for i, s in enumerate(LATERAL_STATES)}
         dr = au.closed_loop_modes(sys, ac)["dutch-roll"]
         lines.append(
-            f"**{label}**: Dutch roll {_figures_text(dr)}; largest bank {math.degrees(np.max(np.abs(z[3]))):.1f}°."
+            f"**{label}**: Dutch roll {mode_summary(dr)}; largest bank {math.degrees(np.max(np.abs(z[3]))):.1f}°."
         )
     what = (
         f"Both airplanes start from trim with {YAW_DAMPER_BETA_DEG:g}° of sideslip, ailerons fixed. The yaw "
@@ -290,7 +295,7 @@ def turbulence_histories(ac: Aircraft, duration: float, dt: float = 0.02) -> dic
         keep = t >= TURBULENCE_LEAD_IN - dt / 2
         h = {k: v[keep] for k, v in y.items()}
         h["t"] = t[keep] - t[keep][0]
-        h["psi"] = _integral(h["t"], h["r"] / math.cos(ac.theta1))
+        h["psi"] = cumulative_trapezoid(h["r"] / math.cos(ac.theta1), h["t"], initial=0.0)
         out[label] = h
     return out
 
@@ -336,7 +341,7 @@ def _turbulence_scene(ac: Aircraft, rec: Recording) -> Scene:
         ),
         steady=(0.0, float(model.trim.state[7]), 0.0),
     )
-    idx = _sampled(t, rec.speedup)
+    idx = playback_samples(t, rec.speedup)
     ny = Plot(
         "ny_aft",
         "Lateral acceleration, last row (g)",
@@ -510,3 +515,70 @@ def scene(ac: Aircraft, name: str) -> Scene:
     """The scene of a recording of the book's registry (``ac`` flies it, unless it loads its own data):
     :func:`flightdyn.recordings.scene` on :data:`RECORDINGS`."""
     return airplane_scene(ac, name, RECORDINGS)
+
+
+# --------------------------------------------------------------------------
+# A still picture of a scene
+# --------------------------------------------------------------------------
+def still(sc: Scene, path=None, *, index: int | None = None, width: float = 8.0, height: float = 4.6):
+    """Draw one frame of a scene with matplotlib: by default the largest excursion.
+
+    Parameters
+    ----------
+    sc : Scene
+    path : path-like, optional
+        Write a PNG there (and close the figure).
+    index : int, optional
+        The sample to draw (default :meth:`Scene.frame_of_largest_excursion`).
+    width, height : float
+        Figure size, inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure or pathlib.Path
+        The figure, or ``path`` when one is given.
+    """
+    from pathlib import Path
+
+    import matplotlib
+    from scipy.spatial.transform import Rotation
+
+    if path is not None:
+        matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    k = sc.frame_of_largest_excursion() if index is None else index
+    fig = plt.figure(figsize=(width, height))
+    ax = fig.add_subplot(projection="3d", computed_zorder=False)
+    here = np.array([b.position[k] for b in sc.bodies])
+    centre = 0.5 * (here.min(axis=0) + here.max(axis=0))
+    r = 0.5 * float(np.max(here.max(axis=0) - here.min(axis=0))) + 0.45 * max(
+        fuselage_length(sc.bodies[0].aircraft), sc.bodies[0].aircraft.b
+    )
+    for body in sc.bodies:
+        rot = Rotation.from_euler("ZYX", body.euler[k])
+        if body.trail:
+            tip = body.position[: k + 1]
+            ax.plot(tip[:, 0], tip[:, 1], -tip[:, 2], color="0.55", lw=0.8)
+        colour = None if body.style == "solid" else (np.asarray(GHOST if body.style == "ghost" else TWIN) / 255.0)
+        draw(ax, body.aircraft, rot, body.position[k], alpha=0.35 if body.style == "twin" else 1.0, colour=colour)
+    ax.set_xlim(centre[0] - r, centre[0] + r)
+    ax.set_ylim(centre[1] - r, centre[1] + r)
+    ax.set_zlim(-centre[2] - 0.5 * r, -centre[2] + 0.5 * r)
+    ax.set_box_aspect((2, 2, 1))
+    ax.view_init(elev=22, azim=-128)
+    drawn = "m, as drawn" if sc.magnified != 1 else "m"
+    ax.set_xlabel(f"north, {drawn}")
+    ax.set_ylabel(f"east, {drawn}")
+    ax.set_zlabel(f"up, {drawn}")
+    title = f"{sc.title.split(' (')[0]}, t = {sc.t[k]:.1f} s"
+    if sc.magnified != 1:
+        title += f"\noffsets from the steady path (faint twin) drawn {magnification_text(sc.magnified)}"
+    ax.set_title(title, fontsize=10)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.88 if sc.magnified != 1 else 0.95)
+    if path is None:
+        return fig
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

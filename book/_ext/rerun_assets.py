@@ -6,7 +6,7 @@ Writes, into ``OUTDIR/rerun/`` (emptied first):
 
 * ``NAME.rrd`` and ``NAME.png`` for every recording of the registry
   :data:`_ext.recordings.RECORDINGS`: the recording and its still picture
-  (:func:`flightdyn.recordings.still`, the airplane at its largest excursion);
+  (:func:`_ext.recordings.still`, the airplane at its largest excursion);
 * ``AIRCRAFT.NAME.rrd`` and ``.png`` for each ``{rerun} NAME`` directive of a
   chapter that names another airplane with ``:aircraft: AIRCRAFT``;
 * ``widget.js``, ``widget.css`` and ``re_viewer_bg.wasm``, copied from the
@@ -34,7 +34,6 @@ import time
 from pathlib import Path
 
 import flightdyn as fd
-from flightdyn import recordings as airplane_recordings
 from flightdyn import viz
 
 from . import recordings
@@ -96,7 +95,7 @@ def _write(ac, name: str, dest: Path, stem: str) -> Path:
     rec.save(str(dest / f"{stem}.rrd"))
     rec.flush()
     rec.disconnect()
-    airplane_recordings.still(sc, dest / f"{stem}.png")
+    recordings.still(sc, dest / f"{stem}.png")
     return dest / f"{stem}.rrd"
 
 
