@@ -16,6 +16,7 @@ written and what was expected.
 from __future__ import annotations
 
 import difflib
+import functools
 import json
 import math
 import re
@@ -34,25 +35,10 @@ from .atmosphere import G0
 from .notation import data_latex
 
 __all__ = [
-    "Aircraft",
-    "AircraftData",
-    "LATEX",
-    "unit_registry",
-    "physical_violations",
-    "principal_inertias",
-    "DataError",
-    "SCHEMA",
-    "SECTION_OF",
-    "OPTIONAL_DEFAULTS",
-    "SHAPE_KEYS",
-    "STATION_KEYS",
-    "PROPULSION_KEYS",
-    "MAX_FILE_BYTES",
-    "bundled",
-    "load",
-    "loads",
-    "from_dict",
-]
+    "Aircraft", "AircraftData", "LATEX", "unit_registry", "physical_violations", "principal_inertias", "DataError",
+    "SCHEMA", "SECTION_OF", "OPTIONAL_DEFAULTS", "SHAPE_KEYS", "STATION_KEYS", "PROPULSION_KEYS", "MAX_FILE_BYTES",
+    "bundled", "load", "loads", "from_dict",
+]  # fmt: skip
 
 #: Largest data file read, bytes: a data set is a few kilobytes.
 MAX_FILE_BYTES = 1_000_000
@@ -74,10 +60,7 @@ class DataError(ValueError):
     """
 
     def __init__(self, source: str, field: str | None, value: Any, expected: str):
-        self.source = source
-        self.field = field
-        self.value = value
-        self.expected = expected
+        self.source, self.field, self.value, self.expected = source, field, value, expected
         where = f"{source}: {field}" if field else source
         shown = "" if value is _MISSING else f" = {_shown(value)}"
         super().__init__(f"{where}{shown}: {expected}")
@@ -209,30 +192,13 @@ LATEX: Mapping[str, str] = MappingProxyType({k: data_latex(k) for k in _KEYS})
 
 #: Keys that may be omitted, with the value used instead.
 OPTIONAL_DEFAULTS: Mapping[str, float] = MappingProxyType(
-    {
-        "gamma": 0.0,  # level flight
-        "cg": 0.25,  # quarter chord
-        "CD0": 0.0,
-        "CL0": 0.0,
-        "Cm0": 0.0,
-        "Cm1": 0.0,
-        "CmT1": 0.0,
-        "CmTu": 0.0,
-        "CmTalpha": 0.0,
-        "CnTbeta": 0.0,
-        # no trimmable stabiliser: it has no effect (trim with the elevator)
-        "CDih": 0.0,
-        "CLih": 0.0,
-        "Cmih": 0.0,
-        # no stated limit: unlimited travel
-        "de_min": -math.inf,
-        "de_max": math.inf,
-        "ih_min": -math.inf,
-        "ih_max": math.inf,
-        "da_max": math.inf,
-        "dr_max": math.inf,
-        "alpha_max": math.inf,
-    }
+    {"gamma": 0.0, "cg": 0.25}  # level flight, quarter chord
+    | dict.fromkeys(("CD0", "CL0", "Cm0", "Cm1", "CmT1", "CmTu", "CmTalpha", "CnTbeta"), 0.0)
+    # no trimmable stabiliser: it has no effect (trim with the elevator)
+    | dict.fromkeys(("CDih", "CLih", "Cmih"), 0.0)
+    # no stated limit: unlimited travel
+    | {"de_min": -math.inf, "de_max": math.inf, "ih_min": -math.inf, "ih_max": math.inf}
+    | dict.fromkeys(("da_max", "dr_max", "alpha_max"), math.inf)
 )
 
 _STRING_KEYS = {
@@ -281,8 +247,7 @@ PROPULSION_KEYS: Mapping[str, str] = MappingProxyType(
 )
 #: The airplane classes of MIL-F-8785C (section 1.3.1) that ``[aircraft] class`` may name.
 AIRCRAFT_CLASSES = ("I", "II", "II-L", "II-C", "III", "IV")
-_SECTIONS = ("aircraft",) + tuple(SCHEMA)
-_OPTIONAL_SECTIONS = ("shape", "stations", "propulsion")
+_SECTIONS = ("aircraft", *SCHEMA, "shape", "stations", "propulsion")
 _POSITIVE = ("S", "cbar", "b", "m", "Ixx", "Iyy", "Izz", "V", "qbar", "mach")
 #: key -> (low, high, what the value is): values outside are refused at load time
 #: (:func:`flightdyn.check.check` warns about the merely unusual).
@@ -312,6 +277,11 @@ PER_ANGLE_KEYS = frozenset(
 _COEFFICIENTS = tuple(k for s in ("steady", "longitudinal", "lateral", "control") for k in SCHEMA[s])
 _LIMITS = tuple(SCHEMA["limits"])
 
+
+def _field(key: str) -> str:
+    return f"{SECTION_OF[key]}.{key}"
+
+
 T = TypeVar("T")
 
 
@@ -323,9 +293,7 @@ class AircraftData(Generic[T]):
     arrays of cases (``AircraftData[numpy.ndarray]``).
     """
 
-    for _key in _KEYS:  # one field per data key, in the order of SCHEMA
-        __annotations__[_key] = "T"
-    del _key
+    __annotations__.update(dict.fromkeys(_KEYS, "T"))  # one field per data key, in the order of SCHEMA
     #: The axes of the inertias ``Ixx, Izz, Ixz``: ``"body"`` or ``"stability"``.
     axes: str = "stability"
 
@@ -370,18 +338,15 @@ class Aircraft(AircraftData[float]):
         Its ``class``, the airplane class of MIL-F-8785C (``"I"`` to ``"IV"``, ``"II-L"``,
         ``"II-C"``) as written; ``""`` if not given.
     shape : Mapping
-        The ``[shape]`` section (:data:`SHAPE_KEYS`, SI and degrees) for the 3-D view; empty if not
-        given.
+        The ``[shape]`` section (:data:`SHAPE_KEYS`, SI and degrees) for the 3-D view; empty if not given.
     stations : Mapping
         The ``[stations]`` section (:data:`STATION_KEYS`, m, body axes from the centre of gravity,
         x forward, z down); empty if not given.
-    station_sources : Mapping
-        ``key -> source`` for the stations whose entry carried a ``source``.
     propulsion : Mapping
-        The ``[propulsion]`` section (:data:`PROPULSION_KEYS`): ``engine_y`` and ``engine_x`` as
-        tuples (m), ``thrust_max`` and ``windmill_drag`` (N); empty if not given.
-    propulsion_sources : Mapping
-        ``key -> source`` for its entries that carried one.
+        The ``[propulsion]`` section (:data:`PROPULSION_KEYS`): ``engine_y`` and ``engine_x`` as tuples (m),
+        ``thrust_max`` and ``windmill_drag`` (N); empty if not given.
+    station_sources, propulsion_sources : Mapping
+        ``key -> source`` for the entries of ``[stations]`` and ``[propulsion]`` that carried a ``source``.
     axes : {"body", "stability"}
         The axes in which the inertias ``Ixx, Izz, Ixz`` are given.
     provenance : Mapping[str, str]
@@ -446,15 +411,14 @@ class Aircraft(AircraftData[float]):
         """
         kw: dict[str, Any] = {}
         for key, val in changes.items():
-            if key in ("axes", "name", "source", "description", "conventions", "aircraft_class"):
+            if key in SECTION_OF:
+                kw[key] = float(val)
+            elif key in ("axes", "name", "source", "description", "conventions", "aircraft_class"):
                 kw[key] = val
-                continue
-            if key not in SECTION_OF:
+            else:
                 raise KeyError(f"unknown data key '{key}'{_suggest(key, _KEYS)}")
-            kw[key] = float(val)
-        changed = set(changes)
-        kw["defaults"] = self.defaults - changed
-        kw["written"] = MappingProxyType({k: v for k, v in self.written.items() if k not in changed})
+        kw["defaults"] = self.defaults - set(changes)
+        kw["written"] = MappingProxyType({k: v for k, v in self.written.items() if k not in changes})
         new = replace(self, **kw)
         _validate(new, self.path)
         return new
@@ -499,112 +463,73 @@ _QUANTITY = re.compile(rf"^\s*(?P<number>{_NUMBER})(?P<unit>.*?)\s*$")
 _UNIT_TOKENS = re.compile(r"^(?:\s*1\s*/)?(?:[A-Za-z_°µ\s*/()]|\*\*\s*-?\d+|\^\s*-?\d+)*$")
 
 
-def _parse_string(text: str, src: str, fld: str, raw: str):
-    """Split a unit string into (number, unit text), refusing anything that could be misread."""
-    if "," in text:
-        digits = re.sub(r"[^0-9,]", "", text)
-        hint = digits.replace(",", ".") if re.fullmatch(r"\d+,\d+", digits) else None
-        example = f"write {hint} if the comma is a decimal mark, " if hint else ""
-        raise DataError(
-            src,
-            fld,
-            raw,
-            "a comma in a number is ambiguous (decimal mark or thousands "
-            f"separator?): {example}with a point as the decimal mark and no thousands separator",
-        )
-    match = _QUANTITY.match(text)
-    if match is None:
-        raise DataError(
-            src,
-            fld,
-            raw,
-            "cannot parse this as a quantity with units: expected one number "
-            'followed by its units, e.g. "5500 ft**2" or "2.5 deg"',
-        )
-    unit = match.group("unit").strip()
-    if not _UNIT_TOKENS.match(unit) or re.search(r"[A-Za-z_)]\s+\d|\d\s+\d", unit):
-        raise DataError(
-            src,
-            fld,
-            raw,
-            "cannot parse this as a quantity with units: expected one number "
-            "followed by its units (unit names, *, /, ** and integer powers), e.g. "
-            '"0.0768 1/deg"',
-        )
-    return float(match.group("number")), unit
+_UNPARSED = "cannot parse this as a quantity with units: expected one number followed by its units"
+# The kind of unit a dimensionless key takes, by the power of the angle in it (pint takes radians for
+# dimensionless, so "-0.358 deg" would otherwise pass for a derivative).
+_ANGLE_POWER_KINDS = {
+    1: 'an angle (a plain number of radians, or "... deg")',
+    -1: 'a derivative per angle (a plain number per radian, or "... 1/deg")',
+    0: "a pure number (a coefficient or a fraction), written without a unit",
+}
 
 
 def _to_si(raw: Any, si: str, src: str, fld: str) -> float:
     """Convert one raw value (number or unit string) to a float in SI."""
+    fail = functools.partial(DataError, src, fld, raw)
     if isinstance(raw, bool) or not isinstance(raw, (int, float, str)):
-        raise DataError(src, fld, raw, f"expected a number or a string with units, got {type(raw).__name__}")
+        raise fail(f"expected a number or a string with units, got {type(raw).__name__}")
+    value = raw
     if isinstance(raw, str):
         text = raw.strip()
         if not text:
-            raise DataError(src, fld, raw, "expected a number or a string with units, got an empty string")
-        number, unit = _parse_string(text, src, fld, raw)
-        if not unit:
-            value = number  # a bare number written as a string: SI
-        else:
+            raise fail("expected a number or a string with units, got an empty string")
+        if "," in text:
+            digits = re.sub(r"[^0-9,]", "", text)
+            hint = digits.replace(",", ".") if re.fullmatch(r"\d+,\d+", digits) else ""
+            example = f"write {hint} if the comma is a decimal mark, " if hint else ""
+            raise fail(
+                "a comma in a number is ambiguous (decimal mark or thousands "
+                f"separator?): {example}with a point as the decimal mark and no thousands separator"
+            )
+        match = _QUANTITY.match(text)
+        if match is None:
+            raise fail(_UNPARSED + ', e.g. "5500 ft**2" or "2.5 deg"')
+        unit = match.group("unit").strip()
+        if not _UNIT_TOKENS.match(unit) or re.search(r"[A-Za-z_)]\s+\d|\d\s+\d", unit):
+            raise fail(_UNPARSED + ' (unit names, *, /, ** and integer powers), e.g. "0.0768 1/deg"')
+        value = float(match.group("number"))
+        if unit:  # else a bare number written as a string: SI
             ureg = unit_registry()
             try:
-                q = ureg.Quantity(number, unit)
+                q = ureg.Quantity(value, unit)
             except Exception as exc:  # pint raises many kinds of errors
-                raise DataError(
-                    src,
-                    fld,
-                    raw,
-                    f"cannot parse this as a quantity with units ({type(exc).__name__}: unknown unit in '{unit}')",
+                raise fail(
+                    f"cannot parse this as a quantity with units ({type(exc).__name__}: unknown unit in '{unit}')"
                 ) from None
             want = si or "dimensionless"
             try:
                 if q.dimensionality != ureg.Quantity(1.0, want).dimensionality:
                     wanted = f"units of {want}" if si else "a dimensionless quantity (angles in rad or deg)"
-                    raise DataError(src, fld, raw, f"expected {wanted}, got units of {q.dimensionality}")
-                if not si:
-                    _check_angle_power(q, fld, src, raw, unit)
+                    raise fail(f"expected {wanted}, got units of {q.dimensionality}")
+                if not si:  # the unit must be the kind the key is
+                    key = fld.partition(".")[2]
+                    power = int(round(dict(q.to_root_units().units._units).get("radian", 0)))
+                    kind = 1 if key in ANGLE_KEYS else -1 if key in PER_ANGLE_KEYS else 0
+                    if power != kind:
+                        hint = f' (did you mean "{q.magnitude:g} 1/{unit}"?)' if kind == -1 and power == 1 else ""
+                        raise fail(f"expected {_ANGLE_POWER_KINDS[kind]}, not {unit}{hint}")
                 value = q.to(want).magnitude
             except DataError:
                 raise
             except Exception as exc:
-                raise DataError(src, fld, raw, f"cannot convert to {want} ({type(exc).__name__})") from None
-    else:
-        value = raw
+                raise fail(f"cannot convert to {want} ({type(exc).__name__})") from None
     try:
         value = float(value)
     except (TypeError, ValueError, OverflowError):
-        raise DataError(src, fld, raw, "expected a real number") from None
+        raise fail("expected a real number") from None
     if not math.isfinite(value):
-        raise DataError(src, fld, raw, "expected a finite number, not NaN or infinity")
+        raise fail("expected a finite number, not NaN or infinity")
     return value
-
-
-def _angle_power(q) -> int:
-    """The power of the angle in a dimensionless pint quantity: 1 for deg, -1 for 1/deg, 0 for ppm."""
-    return int(round(dict(q.to_root_units().units._units).get("radian", 0)))
-
-
-def _check_angle_power(q, fld: str, src: str, raw: Any, unit: str) -> None:
-    """A dimensionless key's unit must be the kind the key is: an angle, a derivative per angle, or a
-    pure number.  pint takes radians for dimensionless, so "-0.358 deg" would pass for a derivative."""
-    key = fld.partition(".")[2]
-    power = _angle_power(q)
-    if key in ANGLE_KEYS:
-        if power != 1:
-            raise DataError(src, fld, raw, f'expected an angle (a plain number of radians, or "... deg"), not {unit}')
-    elif key in PER_ANGLE_KEYS:
-        if power != -1:
-            hint = f' (did you mean "{q.magnitude:g} 1/{unit}"?)' if power == 1 else ""
-            raise DataError(
-                src,
-                fld,
-                raw,
-                f'expected a derivative per angle (a plain number per radian, or "... 1/deg"), not {unit}{hint}',
-            )
-    elif power != 0:
-        raise DataError(
-            src, fld, raw, f"expected a pure number (a coefficient or a fraction), written without a unit, not {unit}"
-        )
 
 
 def principal_inertias(Ixx, Iyy, Izz, Ixz) -> np.ndarray:
@@ -627,76 +552,57 @@ def physical_violations(values: Mapping[str, Any]):
     Yields ``(field, bad, expected)`` for each check that fails anywhere: ``field`` is
     ``section.key``, ``bad`` a boolean array (the cases that fail), ``expected`` a sentence.
     """
-    for key in _KEYS:
-        x = np.asarray(values[key], dtype=float)
-        bad = np.isnan(x) if key in _LIMITS else ~np.isfinite(x)
-        if np.any(bad):
-            yield f"{SECTION_OF[key]}.{key}", bad, "expected a finite number, not NaN or infinity"
-    for key in _POSITIVE:
-        bad = ~(np.asarray(values[key]) > 0)
-        if np.any(bad):
-            yield f"{SECTION_OF[key]}.{key}", bad, "expected a positive value"
-    for key, (low, high, what) in _PLAUSIBLE.items():
-        x = np.asarray(values[key])
-        bad = ~((x >= low) & (x <= high))
-        if np.any(bad):
-            yield (
-                f"{SECTION_OF[key]}.{key}",
-                bad,
-                f"no airplane has this value: expected {what}, between {low:g} and {high:g}",
-            )
-    for key in _COEFFICIENTS:
-        bad = ~(np.abs(np.asarray(values[key])) <= COEFFICIENT_BOUND)
-        if np.any(bad):
-            yield (
-                f"{SECTION_OF[key]}.{key}",
-                bad,
-                f"no airplane has this value: expected a coefficient of magnitude at most {COEFFICIENT_BOUND:g} "
-                "(per radian for a derivative)",
-            )
-    for key in ("alpha", "gamma"):
-        bad = ~(np.abs(np.asarray(values[key])) < math.pi / 2)
-        if np.any(bad):
-            yield (
-                f"flight_condition.{key}",
-                bad,
-                "expected an angle between -90 and 90 deg (radians if a plain number)",
-            )
-    for key in _LIMITS:
-        x = np.asarray(values[key], dtype=float)
-        bad = np.isfinite(x) & ~(np.abs(x) <= math.pi / 2)
-        if np.any(bad):
-            yield f"limits.{key}", bad, "expected an angle between -90 and 90 deg (radians if a plain number)"
-    for low, high in (("de_min", "de_max"), ("ih_min", "ih_max")):
-        bad = ~((np.asarray(values[low]) <= 0) & (np.asarray(values[high]) >= 0))
-        if np.any(bad):
+
+    def checks():  # every check, failed or not
+        for key in _KEYS:
+            x = np.asarray(values[key], dtype=float)
+            bad = np.isnan(x) if key in _LIMITS else ~np.isfinite(x)
+            yield _field(key), bad, "expected a finite number, not NaN or infinity"
+        for key in _POSITIVE:
+            yield _field(key), ~(np.asarray(values[key]) > 0), "expected a positive value"
+        for key, (low, high, what) in _PLAUSIBLE.items():
+            x = np.asarray(values[key])
+            expected = f"no airplane has this value: expected {what}, between {low:g} and {high:g}"
+            yield _field(key), ~((x >= low) & (x <= high)), expected
+        coefficient = (
+            f"no airplane has this value: expected a coefficient of magnitude at most {COEFFICIENT_BOUND:g} "
+            "(per radian for a derivative)"
+        )
+        for key in _COEFFICIENTS:
+            yield _field(key), ~(np.abs(np.asarray(values[key])) <= COEFFICIENT_BOUND), coefficient
+        angle = "expected an angle between -90 and 90 deg (radians if a plain number)"
+        for key in ("alpha", "gamma"):
+            yield f"flight_condition.{key}", ~(np.abs(np.asarray(values[key])) < math.pi / 2), angle
+        for key in _LIMITS:
+            x = np.asarray(values[key], dtype=float)
+            yield f"limits.{key}", np.isfinite(x) & ~(np.abs(x) <= math.pi / 2), angle
+        for low, high in (("de_min", "de_max"), ("ih_min", "ih_max")):
+            bad = ~((np.asarray(values[low]) <= 0) & (np.asarray(values[high]) >= 0))
             yield f"limits.{low}", bad, f"expected {low} <= 0 <= {high}: the travel includes the neutral position"
-    for key in ("da_max", "dr_max"):
-        bad = ~(np.asarray(values[key]) > 0)
-        if np.any(bad):
-            yield f"limits.{key}", bad, "expected a positive travel"
-    bad = ~(np.asarray(values["alpha_max"]) > np.asarray(values["alpha"]))
-    if np.any(bad):
+        for key in ("da_max", "dr_max"):
+            yield f"limits.{key}", ~(np.asarray(values[key]) > 0), "expected a positive travel"
+        bad = ~(np.asarray(values["alpha_max"]) > np.asarray(values["alpha"]))
         yield "limits.alpha_max", bad, "expected an angle above the steady angle of attack alpha"
-    # a rigid body: positive definite inertia tensor, principal moments with I1 + I2 >= I3
-    ixx, iyy, izz, ixz = (np.asarray(values[k], dtype=float) for k in ("Ixx", "Iyy", "Izz", "Ixz"))
-    principal = principal_inertias(ixx, iyy, izz, ixz)
-    bad = (ixx * izz - ixz * ixz <= 0) | (principal[..., 0] <= 0)
-    if np.any(bad):
+        # a rigid body: positive definite inertia tensor, principal moments with I1 + I2 >= I3
+        ixx, iyy, izz, ixz = (np.asarray(values[k], dtype=float) for k in ("Ixx", "Iyy", "Izz", "Ixz"))
+        principal = principal_inertias(ixx, iyy, izz, ixz)
+        bad = (ixx * izz - ixz * ixz <= 0) | (principal[..., 0] <= 0)
         yield (
             "mass.Ixz",
             bad,
             "no rigid body has this inertia tensor: need Ixz^2 < Ixx*Izz so that the tensor is positive definite",
         )
-        return
-    bad = principal[..., 0] + principal[..., 1] < principal[..., 2] * (1 - 1e-9)
-    if np.any(bad):
-        yield (
-            "mass",
-            bad,
-            "no rigid body has these inertias: the two smaller principal moments must add up "
-            "to at least the largest (triangle inequality)",
-        )
+        if not np.any(bad):
+            yield (
+                "mass",
+                principal[..., 0] + principal[..., 1] < principal[..., 2] * (1 - 1e-9),
+                "no rigid body has these inertias: the two smaller principal moments must add up "
+                "to at least the largest (triangle inequality)",
+            )
+
+    for fld, bad, expected in checks():
+        if np.any(bad):
+            yield fld, bad, expected
 
 
 def _hint(key: str, value: float, written: Any) -> str:
@@ -720,54 +626,12 @@ def _validate(ac: AircraftData[float], src: str) -> None:
         key = fld.partition(".")[2]
         if fld == "mass":
             p = principal_inertias(ac.Ixx, ac.Iyy, ac.Izz, ac.Ixz)
-            raise DataError(
-                src, fld, _MISSING, f"{expected} (principal moments {p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g} kg m^2)"
-            )
+            expected += f" (principal moments {p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g} kg m^2)"
+            raise DataError(src, fld, _MISSING, expected)
         raw = written.get(key, _SI(values[key], SCHEMA[SECTION_OF[key]][key][0]))
         if fld == "mass.Ixz":
             expected = expected.replace("Ixx*Izz", f"Ixx*Izz = {ac.Ixx * ac.Izz:.6g} (kg m^2)^2")
         raise DataError(src, fld, raw, expected + _hint(key, values[key], raw))
-
-
-def _shape(table: Mapping[str, Any], source: str) -> dict[str, Any]:
-    """The ``[shape]`` section checked and in SI (lengths) and degrees (angles)."""
-    out: dict[str, Any] = {}
-    for key, raw in table.items():
-        fld = f"shape.{key}"
-        if key not in SHAPE_KEYS:
-            raise DataError(source, fld, raw, f"unknown key{_suggest(key, tuple(SHAPE_KEYS))}")
-        kind = SHAPE_KEYS[key][0]
-        raw = _entry(raw, source, fld, key, None)
-        if kind == "length":
-            x = _to_si(raw, "m", source, fld)
-            if not (math.isfinite(x) and 0 < x < 1000):
-                raise DataError(source, fld, raw, "a length in m, more than 0 and less than 1000")
-        elif kind in ("angle", "fraction"):
-            if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw):
-                raise DataError(source, fld, raw, "a plain number" + (" of degrees" if kind == "angle" else ""))
-            x = float(raw)
-            lo, hi = (-60.0, 75.0) if kind == "angle" else (0.0, 1.0)
-            if not (lo <= x <= hi) or (kind == "fraction" and x == 0):
-                raise DataError(
-                    source, fld, raw, f"a number from {lo:g} to {hi:g}" + (" deg" if kind == "angle" else "")
-                )
-        elif kind == "choice":
-            if raw not in ("low", "high"):
-                raise DataError(source, fld, raw, '"low" or "high"')
-            x = raw
-        elif kind == "flag":
-            if not isinstance(raw, bool):
-                raise DataError(source, fld, raw, "true or false")
-            x = raw
-        else:  # list of stations
-            ok = isinstance(raw, list) and all(
-                isinstance(v, (int, float)) and not isinstance(v, bool) and 0 < v <= 1 for v in raw
-            )
-            if not ok:
-                raise DataError(source, fld, raw, "a list of fractions of the semispan, each more than 0 and at most 1")
-            x = tuple(float(v) for v in raw)
-        out[key] = x
-    return out
 
 
 def _entry(raw: Any, source: str, fld: str, key: str, sources: dict[str, str] | None) -> Any:
@@ -783,19 +647,54 @@ def _entry(raw: Any, source: str, fld: str, key: str, sources: dict[str, str] | 
     return raw
 
 
+def _entries(table: Mapping[str, Any], section: str, keys: Mapping[str, Any], source: str, sources):
+    """``(key, field, value)`` of each entry of an optional section, refusing unknown keys."""
+    for key, raw in table.items():
+        fld = f"{section}.{key}"
+        if key not in keys:
+            raise DataError(source, fld, raw, f"unknown key{_suggest(key, tuple(keys))}")
+        yield key, fld, _entry(raw, source, fld, key, sources)
+
+
+def _shape(table: Mapping[str, Any], source: str) -> dict[str, Any]:
+    """The ``[shape]`` section checked and in SI (lengths) and degrees (angles)."""
+    out: dict[str, Any] = {}
+    for key, fld, raw in _entries(table, "shape", SHAPE_KEYS, source, None):
+        kind = SHAPE_KEYS[key][0]
+        out[key] = raw  # a choice or a flag: as written
+        if kind == "length":
+            out[key] = _to_si(raw, "m", source, fld)
+            if not 0 < out[key] < 1000:
+                raise DataError(source, fld, raw, "a length in m, more than 0 and less than 1000")
+        elif kind in ("angle", "fraction"):
+            deg = kind == "angle"
+            if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw):
+                raise DataError(source, fld, raw, "a plain number" + (" of degrees" if deg else ""))
+            out[key] = x = float(raw)
+            lo, hi = (-60.0, 75.0) if deg else (0.0, 1.0)
+            if not (lo <= x <= hi) or (not deg and x == 0):
+                raise DataError(source, fld, raw, f"a number from {lo:g} to {hi:g}" + (" deg" if deg else ""))
+        elif kind == "choice" and raw not in ("low", "high"):
+            raise DataError(source, fld, raw, '"low" or "high"')
+        elif kind == "flag" and not isinstance(raw, bool):
+            raise DataError(source, fld, raw, "true or false")
+        elif kind == "list":  # of stations
+            if not isinstance(raw, list) or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and 0 < v <= 1 for v in raw
+            ):
+                raise DataError(source, fld, raw, "a list of fractions of the semispan, each more than 0 and at most 1")
+            out[key] = tuple(float(v) for v in raw)
+    return out
+
+
 def _stations(table: Mapping[str, Any], source: str) -> tuple[dict[str, float], dict[str, str]]:
     """The ``[stations]`` section checked and in m, and the sources given; all four keys or none."""
     out: dict[str, float] = {}
     sources: dict[str, str] = {}
-    for key, raw in table.items():
-        fld = f"stations.{key}"
-        if key not in STATION_KEYS:
-            raise DataError(source, fld, raw, f"unknown key{_suggest(key, tuple(STATION_KEYS))}")
-        raw = _entry(raw, source, fld, key, sources)
-        x = _to_si(raw, "m", source, fld)
-        if not (math.isfinite(x) and abs(x) < 500):
+    for key, fld, raw in _entries(table, "stations", STATION_KEYS, source, sources):
+        out[key] = _to_si(raw, "m", source, fld)
+        if not abs(out[key]) < 500:
             raise DataError(source, fld, raw, "a length in m from the centre of gravity, less than 500 m either way")
-        out[key] = x
     missing = [k for k in STATION_KEYS if k not in out]
     if out and missing:
         needed = "required when [stations] is given: " + ", ".join(STATION_KEYS)
@@ -809,38 +708,29 @@ def _propulsion(table: Mapping[str, Any], source: str) -> tuple[dict[str, Any], 
     sources: dict[str, str] = {}
     if not table:
         return out, sources
-    for key, raw in table.items():
-        fld = f"propulsion.{key}"
-        if key not in PROPULSION_KEYS:
-            raise DataError(source, fld, raw, f"unknown key{_suggest(key, tuple(PROPULSION_KEYS))}")
-        raw = _entry(raw, source, fld, key, sources)
+    for key, fld, raw in _entries(table, "propulsion", PROPULSION_KEYS, source, sources):
         if key in ("engine_y", "engine_x"):
             if not isinstance(raw, list) or not raw:
                 raise DataError(source, fld, raw, "a list with one length per engine")
-            values = tuple(_to_si(v, "m", source, f"{fld}[{i}]") for i, v in enumerate(raw))
-            for i, v in enumerate(values):
-                if not (math.isfinite(v) and abs(v) < 500):
+            out[key] = tuple(_to_si(v, "m", source, f"{fld}[{i}]") for i, v in enumerate(raw))
+            for i, v in enumerate(out[key]):
+                if not abs(v) < 500:
                     raise DataError(source, f"{fld}[{i}]", raw[i], "a length in m, less than 500 m either way")
-            out[key] = values
         else:
-            x = _to_si(raw, "N", source, fld)
-            low_ok = x > 0 if key == "thrust_max" else x >= 0
-            if not (math.isfinite(x) and low_ok and x < 1e7):
+            out[key] = x = _to_si(raw, "N", source, fld)
+            if not ((x > 0 if key == "thrust_max" else x >= 0) and x < 1e7):
                 expected = "a positive thrust in N" if key == "thrust_max" else "a drag in N, 0 or more"
                 raise DataError(source, fld, raw, expected + ", less than 10 MN")
-            out[key] = x
     for key in ("engine_y", "thrust_max"):
         if key not in out:
             raise DataError(source, f"propulsion.{key}", _MISSING, "required when [propulsion] is given")
     ys = out["engine_y"]
     if list(ys) != sorted(ys):
-        raise DataError(
-            source, "propulsion.engine_y", table["engine_y"], "engine 1 first: the list in order from left to right"
-        )
+        expected = "engine 1 first: the list in order from left to right"
+        raise DataError(source, "propulsion.engine_y", table["engine_y"], expected)
     if "engine_x" in out and len(out["engine_x"]) != len(ys):
-        raise DataError(
-            source, "propulsion.engine_x", table["engine_x"], f"one position per engine: {len(ys)}, as engine_y has"
-        )
+        expected = f"one position per engine: {len(ys)}, as engine_y has"
+        raise DataError(source, "propulsion.engine_x", table["engine_x"], expected)
     out.setdefault("windmill_drag", 0.0)
     return out, sources
 
@@ -863,37 +753,29 @@ def from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Aircraft:
     if not isinstance(data, Mapping):
         raise DataError(source, None, _MISSING, "expected a table of sections")
     for section in data:
-        if section not in _SECTIONS and section not in ("provenance",) + _OPTIONAL_SECTIONS:
-            raise DataError(
-                source,
-                str(section),
-                _MISSING,
-                f"unknown section{_suggest(str(section), _SECTIONS + _OPTIONAL_SECTIONS)}; expected one of "
-                + ", ".join(f"[{s}]" for s in _SECTIONS + _OPTIONAL_SECTIONS),
-            )
+        if section not in _SECTIONS and section != "provenance":
+            expected = f"unknown section{_suggest(str(section), _SECTIONS)}; expected one of "
+            raise DataError(source, str(section), _MISSING, expected + ", ".join(f"[{s}]" for s in _SECTIONS))
         if not isinstance(data[section], Mapping):
             raise DataError(source, str(section), data[section], "expected a table [" + str(section) + "]")
     provenance: dict[str, str] = {}
-    if "provenance" in data:
-        for key, text in data["provenance"].items():
-            if key not in SECTION_OF:
-                raise DataError(source, f"provenance.{key}", text, f"unknown data key{_suggest(key, _KEYS)}")
-            if not isinstance(text, str):
-                raise DataError(source, f"provenance.{key}", text, "expected a string")
-            provenance[key] = text
+    for key, text in data.get("provenance", {}).items():
+        if key not in SECTION_OF:
+            raise DataError(source, f"provenance.{key}", text, f"unknown data key{_suggest(key, _KEYS)}")
+        if not isinstance(text, str):
+            raise DataError(source, f"provenance.{key}", text, "expected a string")
+        provenance[key] = text
 
-    strings: dict[str, str] = {}
+    strings: dict[str, str] = {}  # the string fields of Aircraft
     for section, keys in _STRING_KEYS.items():
         table = data.get(section, {})
         for key, required in keys.items():
-            if key not in table:
-                if required:
-                    raise DataError(source, f"{section}.{key}", _MISSING, "required key is missing")
-                continue
-            val = table[key]
-            if not isinstance(val, str):
-                raise DataError(source, f"{section}.{key}", val, "expected a string")
-            strings[key] = val
+            if key in table:
+                if not isinstance(table[key], str):
+                    raise DataError(source, f"{section}.{key}", table[key], "expected a string")
+                strings["aircraft_class" if key == "class" else key] = table[key]
+            elif required:
+                raise DataError(source, f"{section}.{key}", _MISSING, "required key is missing")
     for key, val in data["aircraft"].items():  # present: its required name was read above
         if key not in _STRING_KEYS["aircraft"]:
             raise DataError(source, f"aircraft.{key}", val, f"unknown key{_suggest(key, _STRING_KEYS['aircraft'])}")
@@ -902,11 +784,9 @@ def from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Aircraft:
     written: dict[str, Any] = {}
     defaulted: set[str] = set()
     for section, keys in SCHEMA.items():
-        table = data.get(section)
-        if table is None:
-            if not all(k in OPTIONAL_DEFAULTS for k in keys):
-                raise DataError(source, section, _MISSING, f"required section [{section}] is missing")
-            table = {}
+        if section not in data and not all(k in OPTIONAL_DEFAULTS for k in keys):
+            raise DataError(source, section, _MISSING, f"required section [{section}] is missing")
+        table = data.get(section, {})
         allowed = set(keys) | set(_STRING_KEYS.get(section, {}))
         for key in table:
             if key not in allowed:
@@ -915,35 +795,25 @@ def from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Aircraft:
                 raise DataError(source, f"{section}.{key}", table[key], f"unknown key{hint}")
         for key, (si, _desc) in keys.items():
             fld = f"{section}.{key}"
-            if key not in table:
-                if key in OPTIONAL_DEFAULTS:
-                    values[key] = OPTIONAL_DEFAULTS[key]
-                    defaulted.add(key)
-                    continue
+            if key in table:
+                written[key] = raw = _entry(table[key], source, fld, key, provenance)
+                values[key] = _to_si(raw, si, source, fld)
+            elif key in OPTIONAL_DEFAULTS:
+                values[key] = OPTIONAL_DEFAULTS[key]
+                defaulted.add(key)
+            else:
                 raise DataError(source, fld, _MISSING, "required key is missing")
-            raw = _entry(table[key], source, fld, key, provenance)
-            values[key] = _to_si(raw, si, source, fld)
-            written[key] = raw
     shape = _shape(data.get("shape", {}), source)
     stations, station_sources = _stations(data.get("stations", {}), source)
     propulsion, propulsion_sources = _propulsion(data.get("propulsion", {}), source)
-    klass = strings.get("class", "")
+    klass = strings.get("aircraft_class", "")
     if klass and klass not in AIRCRAFT_CLASSES:
-        raise DataError(
-            source,
-            "aircraft.class",
-            klass,
-            "an airplane class of MIL-F-8785C: " + ", ".join(f'"{c}"' for c in AIRCRAFT_CLASSES),
-        )
+        expected = "an airplane class of MIL-F-8785C: " + ", ".join(f'"{c}"' for c in AIRCRAFT_CLASSES)
+        raise DataError(source, "aircraft.class", klass, expected)
     ac = Aircraft(
-        name=strings["name"],
-        source=strings["source"],
-        axes=strings["axes"],  # checked by _validate
+        **strings,  # axes checked by _validate
         provenance=MappingProxyType(provenance),
         path=source,
-        description=strings.get("description", ""),
-        conventions=strings.get("conventions", ""),
-        aircraft_class=klass,
         shape=MappingProxyType(shape),
         stations=MappingProxyType(stations),
         station_sources=MappingProxyType(station_sources),
@@ -979,37 +849,33 @@ def bundled_path(name: str) -> Path:
 
 def _read(path: Path, shown: str) -> str:
     """The text of a data file: a regular, UTF-8 file of at most :data:`MAX_FILE_BYTES`."""
+    fail = functools.partial(DataError, shown, None, _MISSING)
     try:
         info = path.stat()
     except FileNotFoundError:
-        raise DataError(shown, None, _MISSING, "no such file") from None
+        raise fail("no such file") from None
     except OSError as exc:
-        raise DataError(shown, None, _MISSING, f"cannot read the file ({exc.strerror})") from None
+        raise fail(f"cannot read the file ({exc.strerror})") from None
     if stat.S_ISDIR(info.st_mode):
-        raise DataError(shown, None, _MISSING, "is a directory, expected a TOML file")
+        raise fail("is a directory, expected a TOML file")
     if not stat.S_ISREG(info.st_mode):
-        raise DataError(shown, None, _MISSING, "is not a regular file (a device, pipe or socket), expected a TOML file")
+        raise fail("is not a regular file (a device, pipe or socket), expected a TOML file")
     if info.st_size > MAX_FILE_BYTES:
-        raise DataError(
-            shown,
-            None,
-            _MISSING,
+        raise fail(
             f"is {info.st_size:,} bytes; an aircraft data file is a few "
-            f"kilobytes (at most {MAX_FILE_BYTES:,} bytes are read)",
+            f"kilobytes (at most {MAX_FILE_BYTES:,} bytes are read)"
         )
     try:
         with path.open("rb") as f:
             raw = f.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
-        raise DataError(shown, None, _MISSING, f"cannot read the file ({exc.strerror})") from None
+        raise fail(f"cannot read the file ({exc.strerror})") from None
     if len(raw) > MAX_FILE_BYTES:
-        raise DataError(
-            shown, None, _MISSING, f"is larger than {MAX_FILE_BYTES:,} bytes; an aircraft data file is a few kilobytes"
-        )
+        raise fail(f"is larger than {MAX_FILE_BYTES:,} bytes; an aircraft data file is a few kilobytes")
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError:
-        raise DataError(shown, None, _MISSING, "not a UTF-8 text file") from None
+        raise fail("not a UTF-8 text file") from None
 
 
 def load(name_or_path: str | Path = "b747-200-cruise") -> Aircraft:
@@ -1042,12 +908,7 @@ def load(name_or_path: str | Path = "b747-200-cruise") -> Aircraft:
         candidate = bundled_path(text_name)
         if candidate.is_file():
             return loads(_read(candidate, f"{text_name}.toml"), source=f"{text_name}.toml")
-        raise DataError(
-            text_name,
-            None,
-            _MISSING,
-            "no such file, and not a bundled data set; bundled: "
-            + ", ".join(bundled())
-            + _suggest(text_name, bundled()),
-        )
+        names = bundled()
+        expected = f"no such file, and not a bundled data set; bundled: {', '.join(names)}{_suggest(text_name, names)}"
+        raise DataError(text_name, None, _MISSING, expected)
     return loads(_read(path, text_name), source=text_name)

@@ -15,16 +15,8 @@ import numpy as np
 from .aircraft import AircraftData
 
 __all__ = [
-    "FUSELAGE_LENGTH",
-    "B747",
-    "shape",
-    "fuselage_length",
-    "airframe",
-    "triangles",
-    "shade",
-    "draw",
-    "three_view",
-]
+    "FUSELAGE_LENGTH", "B747", "shape", "fuselage_length", "airframe", "triangles", "shade", "draw", "three_view",
+]  # fmt: skip
 
 #: Fuselage length of the 747-200 drawing, m: other drawings' details scale by their fuselage length over this.
 FUSELAGE_LENGTH = 70.6

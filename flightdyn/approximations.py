@@ -16,17 +16,9 @@ from .derivatives import dimensional_derivatives, primed_derivatives
 from .modes import Mode, mode_of
 
 __all__ = [
-    "quadratic_mode",
-    "short_period",
-    "phugoid_lanchester",
-    "phugoid_2dof",
-    "phugoid_3dof",
-    "roll_subsidence",
-    "spiral",
-    "spiral_criterion",
-    "dutch_roll",
-    "relative_errors",
-]
+    "quadratic_mode", "short_period", "phugoid_lanchester", "phugoid_2dof", "phugoid_3dof", "roll_subsidence", "spiral",
+    "spiral_criterion", "dutch_roll", "relative_errors",
+]  # fmt: skip
 
 
 def quadratic_mode(name: str, a1: float, a0: float) -> Mode:

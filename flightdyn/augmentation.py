@@ -22,40 +22,13 @@ from .linear import LATERAL_STATES, LONGITUDINAL_STATES, lateral, longitudinal, 
 from .modes import Mode, lateral_modes, longitudinal_modes, modes_from_matrix
 
 __all__ = [
-    "RUDDER_ACTUATOR_TAU",
-    "ELEVATOR_ACTUATOR_TAU",
-    "WASHOUT_TAU",
-    "ENGINE_TAU",
-    "DUTCH_ROLL_ZETA_TARGET",
-    "SHORT_PERIOD_ZETA_TARGET",
-    "PHUGOID_ZETA_TARGET",
-    "ATTITUDE_SP_ZETA_FLOOR",
-    "SEARCH_STEP",
-    "PILOT_BANK_GAINS",
-    "Design",
-    "DesignError",
-    "Margins",
-    "longitudinal_with_thrust",
-    "yaw_damper",
-    "pitch_damper",
-    "autothrottle",
-    "attitude_hold",
-    "yaw_damper_loop",
-    "pitch_damper_loop",
-    "autothrottle_loop",
-    "attitude_loop",
-    "margins",
-    "closed_loop_modes",
-    "augmented_modes",
-    "design_yaw_damper",
-    "design_pitch_damper",
-    "design_autothrottle",
-    "design_attitude_hold",
-    "smallest_gain",
-    "turn_entry",
-    "coordinated_lateral",
-    "time_to_bank",
-]
+    "RUDDER_ACTUATOR_TAU", "ELEVATOR_ACTUATOR_TAU", "WASHOUT_TAU", "ENGINE_TAU", "DUTCH_ROLL_ZETA_TARGET",
+    "SHORT_PERIOD_ZETA_TARGET", "PHUGOID_ZETA_TARGET", "ATTITUDE_SP_ZETA_FLOOR", "SEARCH_STEP", "PILOT_BANK_GAINS",
+    "Design", "DesignError", "Margins", "lag", "longitudinal_with_thrust", "yaw_damper", "pitch_damper", "autothrottle",
+    "attitude_hold", "yaw_damper_loop", "pitch_damper_loop", "autothrottle_loop", "attitude_loop", "margins",
+    "closed_loop_modes", "augmented_modes", "design_yaw_damper", "design_pitch_damper", "design_autothrottle",
+    "design_attitude_hold", "smallest_gain", "turn_entry", "coordinated_lateral", "time_to_bank",
+]  # fmt: skip
 
 #: Rudder actuator time constant, s (Franklin, Powell & Emami-Naeini's 747 yaw damper, 10/(s + 10)).
 RUDDER_ACTUATOR_TAU = 0.1
@@ -95,16 +68,13 @@ class Design:
         ``"yaw damper"``, ``"pitch damper"``, ``"autothrottle"`` or ``"attitude hold"``.
     gain : float
         The gain found, in ``unit``.
-    unit, target, search : str
-        The gain's unit; what it was searched for and how, in words.
+    unit, target, search, aircraft : str
+        The gain's unit; what it was searched for and how, in words; the data set's name.
     achieved : float
         The damping ratio the target is stated on, at ``gain``.
-    aircraft : str
-        The data set's name.
-    parameters : dict
-        The loop's other values (time constants, inner gains).
-    modes : dict
-        The closed loop's modes at ``gain`` (:func:`closed_loop_modes`).
+    parameters, modes : dict
+        The loop's other values (time constants, inner gains); the closed loop's modes at ``gain``
+        (:func:`closed_loop_modes`).
     """
 
     loop: str
@@ -124,14 +94,12 @@ class Margins:
 
     Attributes
     ----------
-    gain : float
-        Gain margin, a factor > 1 (``inf`` if there is no phase crossover with :math:`|L| < 1`).
-    phase : float
-        Phase margin, deg (``inf`` if the loop gain never crosses 1).
-    w_gain : float
-        Frequency of the phase crossover where ``gain`` is read, rad/s; NaN if none.
-    w_phase : float
-        Frequency of the gain crossover where ``phase`` is read, rad/s; NaN if none.
+    gain, phase : float
+        Gain margin, a factor > 1 (``inf`` if there is no phase crossover with :math:`|L| < 1`); phase margin, deg
+        (``inf`` if the loop gain never crosses 1).
+    w_gain, w_phase : float
+        Frequency of the phase crossover where ``gain`` is read, and of the gain crossover where
+        ``phase`` is read, rad/s; NaN if none.
     """
 
     gain: float
@@ -145,9 +113,7 @@ class Margins:
         return 20.0 * math.log10(self.gain) if math.isfinite(self.gain) and self.gain > 0 else math.inf
 
 
-# --------------------------------------------------------------------------
-# Building blocks
-# --------------------------------------------------------------------------
+# ---- Building blocks ----
 def _time_constant(value, name: str) -> float:
     try:
         tau = float(value)
@@ -181,8 +147,20 @@ def _static(k, inp, out: str, name: str):
     )
 
 
-def _lag(tau: float, inp: str, out: str, state: str, name: str):
-    """``out = inp / (1 + tau s)``: one state named ``state``; a unit gain for ``tau = 0``."""
+def lag(tau: float, inp: str, out: str, state: str, name: str):
+    """A first-order lag, ``out = inp / (1 + tau s)``, as a named block for ``control.interconnect``.
+
+    Parameters
+    ----------
+    tau : float
+        Time constant, s; 0 gives a unit gain (no state).
+    inp, out, state, name : str
+        The input, output and state labels and the system's name.
+
+    Returns
+    -------
+    control.StateSpace
+    """
     if tau == 0:
         return _static(1.0, inp, out, name)
     return control.ss(
@@ -211,34 +189,17 @@ def longitudinal_with_thrust(ac: AircraftData):
     bT = np.array([[ac.qbar * ac.S / ac.m], [0.0], [0.0], [0.0]])
     th = ac.theta1
     C = np.vstack([np.eye(4), [[math.sin(th), -ac.V * math.cos(th), 0.0, ac.V * math.cos(th)]]])
-    return control.ss(
-        A,
-        np.hstack([B, bT]),
-        C,
-        np.zeros((5, 3)),
-        states=list(LONGITUDINAL_STATES),
-        inputs=["de", "ih", "CTx"],
-        outputs=[*LONGITUDINAL_STATES, "hdot"],
-        name="longitudinal",
-    )
+    labels = dict(states=list(LONGITUDINAL_STATES), inputs=["de", "ih", "CTx"], outputs=[*LONGITUDINAL_STATES, "hdot"])
+    return control.ss(A, np.hstack([B, bT]), C, np.zeros((5, 3)), **labels, name="longitudinal")
 
 
 def _close(blocks, inputs, outputs, name, check_unused=True):
-    return control.interconnect(
-        blocks,
-        check_unused=check_unused,
-        inplist=list(inputs),
-        outlist=list(outputs),
-        inputs=list(inputs),
-        outputs=list(outputs),
-        states=[s for sys in blocks for s in sys.state_labels],
-        name=name,
-    )
+    states = [s for sys in blocks for s in sys.state_labels]
+    io = dict(inplist=list(inputs), outlist=list(outputs), inputs=list(inputs), outputs=list(outputs))
+    return control.interconnect(blocks, check_unused=check_unused, states=states, name=name, **io)
 
 
-# --------------------------------------------------------------------------
-# The loops
-# --------------------------------------------------------------------------
+# ---- The loops ----
 def yaw_damper(
     ac: AircraftData,
     gain: float | None = None,
@@ -257,28 +218,24 @@ def yaw_damper(
     ----------
     ac : Aircraft
     gain : float, optional
-        :math:`K_r`, rad of rudder per rad/s of yaw rate; positive damps.
-        Default: the gain :func:`design_yaw_damper` finds for ``ac``.
-    washout : float
-        :math:`\\tau_w`, s; 0 for no washout (``r`` fed back itself).
-    actuator : float
-        :math:`\\tau_a`, s; 0 for an ideal actuator.
+        :math:`K_r`, rad of rudder per rad/s of yaw rate; positive damps.  Default: the gain
+        :func:`design_yaw_damper` finds for ``ac``.
+    washout, actuator : float
+        :math:`\\tau_w` and :math:`\\tau_a`, s; 0 for no washout (``r`` fed back itself) or an ideal actuator.
     heading : bool
         Include the heading ψ (a fifth airplane state, after φ).
 
     Returns
     -------
     control.StateSpace
-        States ``beta, p, r, phi`` (``psi``), ``washout`` and ``actuator:rudder``
-        (those present); inputs ``da`` and ``dr_pilot`` (rad); outputs the
-        airplane's states, ``dr`` (the rudder deflection) and ``dr_yd`` (the
-        damper's command), rad.
+        States ``beta, p, r, phi`` (``psi``), ``washout`` and ``actuator:rudder`` (those present);
+        inputs ``da`` and ``dr_pilot`` (rad); outputs the airplane's states, ``dr`` (the rudder
+        deflection) and ``dr_yd`` (the damper's command), rad.
     """
-    K = _loop_gain(gain, "yaw", ac)
-    tw, ta = _time_constant(washout, "washout"), _time_constant(actuator, "actuator")
+    K, tw, ta = _loop_gain(gain, "yaw", ac), _time_constant(washout, "washout"), _time_constant(actuator, "actuator")
     plane = lateral(ac, heading=heading)
     damper = _washout(K, tw, "r", "dr_yd", "damper")
-    servo = _lag(ta, "dr_cmd", "dr", "actuator:rudder", "actuator")
+    servo = lag(ta, "dr_cmd", "dr", "actuator:rudder", "actuator")
     junction = control.summing_junction(inputs=["dr_pilot", "dr_yd"], output="dr_cmd", name="sum")
     outputs = [*plane.state_labels, "dr", "dr_yd"]
     return _close([plane, damper, servo, junction], ["da", "dr_pilot"], outputs, "yaw damper")
@@ -293,26 +250,24 @@ def pitch_damper(ac: AircraftData, gain: float | None = None, actuator: float = 
     ----------
     ac : Aircraft
     gain : float, optional
-        :math:`K_q`, rad of elevator per rad/s of pitch rate; positive damps.
-        Default: the gain :func:`design_pitch_damper` finds for ``ac``.
+        :math:`K_q`, rad of elevator per rad/s of pitch rate; positive damps.  Default: the gain
+        :func:`design_pitch_damper` finds for ``ac``.
     actuator : float
         Elevator actuator time constant, s (0: ideal).
 
     Returns
     -------
     control.StateSpace
-        States ``u, alpha, q, theta`` (and ``actuator:elevator``); inputs
-        ``de_pilot`` (rad) and ``CTx`` (thrust-coefficient increment); outputs the
-        states, ``hdot`` (m/s) and ``de`` (rad).
+        States ``u, alpha, q, theta`` (and ``actuator:elevator``); inputs ``de_pilot`` (rad) and
+        ``CTx`` (thrust-coefficient increment); outputs the states, ``hdot`` (m/s) and ``de`` (rad).
     """
-    K = _loop_gain(gain, "pitch", ac)
-    ta = _time_constant(actuator, "actuator")
+    K, ta = _loop_gain(gain, "pitch", ac), _time_constant(actuator, "actuator")
     plane = longitudinal_with_thrust(ac)
-    servo = _lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
-    feedback = _static(K, "q", "de_pd", "damper")
+    servo = lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
+    fb = _static(K, "q", "de_pd", "damper")
     junction = control.summing_junction(inputs=["de_pilot", "de_pd"], output="de_cmd", name="sum")
     ih = _static(0.0, "CTx", "ih", "stabiliser")  # the stabiliser stays at trim
-    blocks = [plane, servo, feedback, junction, ih]
+    blocks = [plane, servo, fb, junction, ih]
     return _close(blocks, ["de_pilot", "CTx"], [*LONGITUDINAL_STATES, "hdot", "de"], "pitch damper")
 
 
@@ -326,40 +281,34 @@ def autothrottle(ac: AircraftData, gain: float | None = None, engine: float = EN
     ----------
     ac : Aircraft
     gain : float, optional
-        :math:`K_u`, thrust coefficient per unit of :math:`u/U_1` (the unit of
-        :math:`C_{T_{x_u}}`); positive takes thrust off above trim speed.
-        Default: the gain :func:`design_autothrottle` finds for ``ac``.
+        :math:`K_u`, thrust coefficient per unit of :math:`u/U_1` (the unit of :math:`C_{T_{x_u}}`); positive takes
+        thrust off above trim speed.  Default: the gain :func:`design_autothrottle` finds for ``ac``.
     engine : float
         Engine lag, s (0: thrust follows the command at once).
 
     Returns
     -------
     control.StateSpace
-        States ``u, alpha, q, theta`` (and ``engine``); inputs ``de`` (rad)
-        and ``throttle`` (the pilot's thrust-coefficient increment); outputs the
-        states, ``hdot`` (m/s) and ``CTx`` (the thrust-coefficient increment).
+        States ``u, alpha, q, theta`` (and ``engine``); inputs ``de`` (rad) and ``throttle`` (the
+        pilot's thrust-coefficient increment); outputs the states, ``hdot`` (m/s) and ``CTx`` (the
+        thrust-coefficient increment).
     """
-    K = _loop_gain(gain, "throttle", ac)
-    te = _time_constant(engine, "engine")
+    K, te = _loop_gain(gain, "throttle", ac), _time_constant(engine, "engine")
     plane = longitudinal_with_thrust(ac)
-    lag = _lag(te, "CTx_cmd", "CTx", "engine", "engine")
-    feedback = _static(-K / ac.V, "u", "CTx_at", "autothrottle")
+    motor = lag(te, "CTx_cmd", "CTx", "engine", "engine")
+    fb = _static(-K / ac.V, "u", "CTx_at", "autothrottle")
     junction = control.summing_junction(inputs=["throttle", "CTx_at"], output="CTx_cmd", name="sum")
     ih = _static(0.0, "de", "ih", "stabiliser")
-    blocks = [plane, lag, feedback, junction, ih]
+    blocks = [plane, motor, fb, junction, ih]
     return _close(blocks, ["de", "throttle"], [*LONGITUDINAL_STATES, "hdot", "CTx"], "autothrottle")
 
 
 def attitude_hold(
-    ac: AircraftData,
-    gain: float | None = None,
-    rate_gain: float | None = None,
-    actuator: float = ELEVATOR_ACTUATOR_TAU,
+    ac: AircraftData, gain: float | None = None, rate_gain: float | None = None, actuator: float = ELEVATOR_ACTUATOR_TAU
 ):
     """The longitudinal model holding a pitch attitude with the elevator.
 
-    :math:`\\delta_{e,cmd} = K_\\theta(\\theta - \\theta_{ref}) + K_q q` through the
-    elevator actuator.
+    :math:`\\delta_{e,cmd} = K_\\theta(\\theta - \\theta_{ref}) + K_q q` through the elevator actuator.
 
     Parameters
     ----------
@@ -375,23 +324,19 @@ def attitude_hold(
     Returns
     -------
     control.StateSpace
-        States ``u, alpha, q, theta`` (and ``actuator:elevator``); inputs
-        ``theta_ref`` (rad) and ``CTx``; outputs the states, ``hdot`` and ``de``.
+        States ``u, alpha, q, theta`` (and ``actuator:elevator``); inputs ``theta_ref`` (rad) and
+        ``CTx``; outputs the states, ``hdot`` and ``de``.
     """
-    Kth = _loop_gain(gain, "attitude", ac)
-    Kq = _loop_gain(rate_gain, "pitch", ac, "rate_gain")
+    Kth, Kq = _loop_gain(gain, "attitude", ac), _loop_gain(rate_gain, "pitch", ac, "rate_gain")
     ta = _time_constant(actuator, "actuator")
     plane = longitudinal_with_thrust(ac)
-    servo = _lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
+    servo = lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
     law = _static([[Kth, -Kth, Kq]], ["theta", "theta_ref", "q"], "de_cmd", "law")
     ih = _static(0.0, "CTx", "ih", "stabiliser")
-    blocks = [plane, servo, law, ih]
-    return _close(blocks, ["theta_ref", "CTx"], [*LONGITUDINAL_STATES, "hdot", "de"], "attitude hold")
+    return _close([plane, servo, law, ih], ["theta_ref", "CTx"], [*LONGITUDINAL_STATES, "hdot", "de"], "attitude hold")
 
 
-# --------------------------------------------------------------------------
-# Open loops (for root loci and margins)
-# --------------------------------------------------------------------------
+# ---- Open loops (for root loci and margins) ----
 def _negated(sys, inp: str, out: str, name: str):
     return control.ss(sys.A, sys.B, -sys.C, -sys.D, states=sys.state_labels, inputs=inp, outputs=out, name=name)
 
@@ -403,10 +348,7 @@ def _broken_loop(parts, command: str, feedback: str, name: str):
 
 
 def yaw_damper_loop(
-    ac: AircraftData,
-    gain: float | None = None,
-    washout: float = WASHOUT_TAU,
-    actuator: float = RUDDER_ACTUATOR_TAU,
+    ac: AircraftData, gain: float | None = None, washout: float = WASHOUT_TAU, actuator: float = RUDDER_ACTUATOR_TAU
 ):
     """The yaw damper's loop broken at the rudder command: :math:`L(s) = -K_r W(s) A(s) G_{r\\delta_r}(s)`.
 
@@ -414,10 +356,9 @@ def yaw_damper_loop(
     :func:`control.root_locus_map`; ``gain=1`` gives the root locus in the gain).  Input
     ``dr_cmd``, output ``loop``; the ailerons fixed.
     """
-    K = _loop_gain(gain, "yaw", ac)
-    tw, ta = _time_constant(washout, "washout"), _time_constant(actuator, "actuator")
+    K, tw, ta = _loop_gain(gain, "yaw", ac), _time_constant(washout, "washout"), _time_constant(actuator, "actuator")
     plane = lateral(ac)
-    servo = _lag(ta, "dr_cmd", "dr", "actuator:rudder", "actuator")
+    servo = lag(ta, "dr_cmd", "dr", "actuator:rudder", "actuator")
     damper = _washout(K, tw, "r", "dr_yd", "damper")
     ailerons = _static(0.0, "dr_cmd", "da", "ailerons")  # fixed at trim
     return _broken_loop([servo, plane, damper, ailerons], "dr_cmd", "dr_yd", "yaw damper loop")
@@ -425,10 +366,9 @@ def yaw_damper_loop(
 
 def pitch_damper_loop(ac: AircraftData, gain: float | None = None, actuator: float = ELEVATOR_ACTUATOR_TAU):
     """The pitch damper's loop broken at the elevator command, :math:`L = -K_q A(s) G_{q\\delta_e}(s)`."""
-    K = _loop_gain(gain, "pitch", ac)
-    ta = _time_constant(actuator, "actuator")
+    K, ta = _loop_gain(gain, "pitch", ac), _time_constant(actuator, "actuator")
     plane = longitudinal(ac)
-    servo = _lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
+    servo = lag(ta, "de_cmd", "de", "actuator:elevator", "actuator")
     ih = _static(0.0, "de_cmd", "ih", "stabiliser")
     fb = _static(K, "q", "de_pd", "damper")
     return _broken_loop([plane, servo, ih, fb], "de_cmd", "de_pd", "pitch damper loop")
@@ -436,31 +376,25 @@ def pitch_damper_loop(ac: AircraftData, gain: float | None = None, actuator: flo
 
 def autothrottle_loop(ac: AircraftData, gain: float | None = None, engine: float = ENGINE_TAU):
     """The autothrottle's loop broken at the thrust command, :math:`L = (K_u/U_1) E(s) G_{u\\,C_{T_x}}(s)`."""
-    K = _loop_gain(gain, "throttle", ac)
-    te = _time_constant(engine, "engine")
+    K, te = _loop_gain(gain, "throttle", ac), _time_constant(engine, "engine")
     plane = longitudinal_with_thrust(ac)
-    lag = _lag(te, "CTx_cmd", "CTx", "engine", "engine")
+    motor = lag(te, "CTx_cmd", "CTx", "engine", "engine")
     zero_de = _static(0.0, "CTx_cmd", "de", "elevator")
     zero_ih = _static(0.0, "CTx_cmd", "ih", "stabiliser")
     fb = _static(-K / ac.V, "u", "CTx_at", "autothrottle")
-    return _broken_loop([plane, lag, zero_de, zero_ih, fb], "CTx_cmd", "CTx_at", "autothrottle loop")
+    return _broken_loop([plane, motor, zero_de, zero_ih, fb], "CTx_cmd", "CTx_at", "autothrottle loop")
 
 
 def attitude_loop(
-    ac: AircraftData,
-    gain: float | None = None,
-    rate_gain: float | None = None,
-    actuator: float = ELEVATOR_ACTUATOR_TAU,
+    ac: AircraftData, gain: float | None = None, rate_gain: float | None = None, actuator: float = ELEVATOR_ACTUATOR_TAU
 ):
     """The attitude hold's outer loop broken at the pitch damper's command, the damper closed.
 
-    :math:`L = -K_\\theta\\,\\theta/\\delta_{e,pilot}` of :func:`pitch_damper` with gain
-    ``rate_gain``; ``1 + L = 0`` is the characteristic equation of :func:`attitude_hold`.
-    Input ``de_pilot``, output ``loop``.
+    :math:`L = -K_\\theta\\,\\theta/\\delta_{e,pilot}` of :func:`pitch_damper` with gain ``rate_gain``; ``1 + L = 0``
+    is the characteristic equation of :func:`attitude_hold`.  Input ``de_pilot``, output ``loop``.
     """
     Kth = _loop_gain(gain, "attitude", ac)
-    inner = pitch_damper(ac, rate_gain, actuator)
-    sub = inner[["theta"], ["de_pilot"]]
+    sub = pitch_damper(ac, rate_gain, actuator)[["theta"], ["de_pilot"]]
     return _negated(sub * Kth, "de_pilot", "loop", "attitude loop")
 
 
@@ -483,17 +417,13 @@ def margins(loop) -> Margins:
     pairs = zip(np.atleast_1d(gm), np.atleast_1d(wpc))
     raises = [(float(g), float(w)) for g, w in pairs if w > 1e-9 and 1.0 < g < 1e9]  # |L| < 1e-9: round-off
     g, wg = min(raises) if raises else (math.inf, math.nan)
-    phases = []
-    for p, w in zip(np.atleast_1d(pm), np.atleast_1d(wgc)):
-        lag = ((float(p) - 180.0 + 180.0) % 360.0) - 180.0
-        phases.append((180.0 - abs(lag), float(w)))
+    pairs = zip(np.atleast_1d(pm), np.atleast_1d(wgc))
+    phases = [(180.0 - abs(((float(p) - 180.0 + 180.0) % 360.0) - 180.0), float(w)) for p, w in pairs]
     ph, wp = min(phases) if phases else (math.inf, math.nan)
     return Margins(g, ph, wg, wp)
 
 
-# --------------------------------------------------------------------------
-# Modes of a closed loop
-# --------------------------------------------------------------------------
+# ---- Modes of a closed loop ----
 def closed_loop_modes(sys, ac: AircraftData) -> dict[str, Mode | None]:
     """The modes of a closed loop, named as the bare airplane's, and the roots the loop adds.
 
@@ -509,12 +439,10 @@ def closed_loop_modes(sys, ac: AircraftData) -> dict[str, Mode | None]:
     Returns
     -------
     dict
-        As :func:`flightdyn.modes.modes_from_matrix`: the classical modes, then ``"washout"``,
-        ``"actuator"``, ``"engine"`` (those present), each root named by the root-locus branch it
-        lies on (:func:`flightdyn.modes.follow`).  Two branches joined into one complex pair are
-        reported under the airplane mode's name, with ``Mode.merged`` naming the other branch; that
-        branch has no entry of its own unless the airplane mode's other root was left alone, which
-        then takes its name.
+        As :func:`flightdyn.modes.modes_from_matrix`: the classical modes, then ``"washout"``, ``"actuator"``,
+        ``"engine"`` (those present), each root named by the root-locus branch it lies on
+        (:func:`flightdyn.modes.follow`); a complex pair formed by two branches is named as there, with
+        ``Mode.merged`` naming the other branch.
 
     Raises
     ------
@@ -530,13 +458,12 @@ def closed_loop_modes(sys, ac: AircraftData) -> dict[str, Mode | None]:
         keep = [j for j in range(len(states)) if j != i]
         A, states = A[np.ix_(keep, keep)], [states[j] for j in keep]
     if states[:4] == list(LONGITUDINAL_STATES):
-        out = modes_from_matrix("longitudinal", A, U1=float(ac.V), states=states, closed_loop=True)
-    elif states[:4] == list(LATERAL_STATES[:4]):
-        out = modes_from_matrix("lateral", A, states=states, closed_loop=True)
-        if out.get("roll-spiral", 0) is None:
-            out.pop("roll-spiral")
-    else:
+        return modes_from_matrix("longitudinal", A, U1=float(ac.V), states=states, closed_loop=True)
+    if states[:4] != list(LATERAL_STATES[:4]):
         raise ValueError(f"closed_loop_modes: the first states must be the airplane's, not {states[:4]}")
+    out = modes_from_matrix("lateral", A, states=states, closed_loop=True)
+    if out.get("roll-spiral", 0) is None:
+        out.pop("roll-spiral")
     return out
 
 
@@ -552,9 +479,7 @@ def augmented_modes(ac: AircraftData, *, longitudinal=None, lateral=None) -> dic
     }
 
 
-# --------------------------------------------------------------------------
-# Design searches
-# --------------------------------------------------------------------------
+# ---- Design searches ----
 def smallest_gain(figure: Callable[[float], float], target: float, *, step: float = SEARCH_STEP, upper: float = 10.0):
     """The smallest gain ``k`` in ``[0, upper]`` with ``figure(k) >= target``.
 
@@ -580,8 +505,7 @@ def smallest_gain(figure: Callable[[float], float], target: float, *, step: floa
     if reached(0.0):
         return 0.0
     lo = 0.0
-    n = int(math.ceil(upper / step))
-    for i in range(1, n + 1):
+    for i in range(1, int(math.ceil(upper / step)) + 1):
         hi = min(i * step, upper)
         if reached(hi):
             if not math.isfinite(figure(lo)):
@@ -593,51 +517,42 @@ def smallest_gain(figure: Callable[[float], float], target: float, *, step: floa
 
 def _zeta(m: Mode | None) -> float:
     """Damping ratio of an oscillatory pair, or of the quadratic of a stable split pair (>= 1)."""
-    if m is None:
-        return math.nan
-    if m.kind == "oscillatory":
+    if m is not None and m.kind == "oscillatory":
         return float(m.zeta)
-    if m.kind == "real-pair":
+    if m is not None and m.kind == "real-pair":
         r1, r2 = (z.real for z in m.eigenvalues)
         if r1 < 0 and r2 < 0:
             return -(r1 + r2) / (2.0 * math.sqrt(r1 * r2))
     return math.nan
 
 
-class _Family:
-    """A loop's closed-loop matrix, affine in its gain: ``A(k) = A(0) + k (A(1) - A(0))``."""
-
-    def __init__(self, build: Callable[[float], object], ac: AircraftData):
-        zero, one = build(0.0), build(1.0)
-        self.A0 = np.asarray(zero.A, dtype=float)
-        self.dA = np.asarray(one.A, dtype=float) - self.A0
-        self.system = zero
-        self.ac = ac
-
-    def modes(self, k: float) -> dict[str, Mode | None]:
-        z = self.system
-        sys = control.ss(self.A0 + k * self.dA, z.B, z.C, z.D, states=z.state_labels)
-        return closed_loop_modes(sys, self.ac)
+# Per loop: the gain's unit, the mode whose damping ratio is searched and its name in the target.
+_SEARCHED = {
+    "yaw damper": ("rad/(rad/s)", "dutch-roll", "Dutch-roll"),
+    "pitch damper": ("rad/(rad/s)", "short-period", "short-period"),
+    "autothrottle": ("CTx per (u/U1)", "phugoid", "phugoid"),
+    "attitude hold": ("rad/rad", "short-period", "short-period"),
+}
 
 
-def _design_search(loop, unit, target_text, family, mode, target, ac, parameters, decreasing=False) -> Design:
+def _design_search(loop, build, target, ac, parameters, condition="", decreasing=False) -> Design:
+    """The smallest gain of ``build(k)`` (a closed loop, affine in ``k``) that reaches ``target``."""
+    zero, one = build(0.0), build(1.0)
+    A0 = np.asarray(zero.A, dtype=float)
+    dA = np.asarray(one.A, dtype=float) - A0
+    unit, mode, label = _SEARCHED[loop]
     sign = -1.0 if decreasing else 1.0
 
-    def figure(k):
-        return sign * _zeta(family.modes(k).get(mode))
+    def modes_at(k):
+        return closed_loop_modes(control.ss(A0 + k * dA, zero.B, zero.C, zero.D, states=zero.state_labels), ac)
 
+    def figure(k):
+        return sign * _zeta(modes_at(k).get(mode))
+
+    text = f"{label} zeta >= {target:g}{condition}"
     k = smallest_gain(figure, sign * target)
-    return Design(
-        loop,
-        k,
-        unit,
-        target_text,
-        sign * figure(k),
-        f"scan of the gain in steps of {SEARCH_STEP:g} from 0, then bisection (brentq)",
-        ac.name,
-        parameters,
-        family.modes(k),
-    )
+    search = f"scan of the gain in steps of {SEARCH_STEP:g} from 0, then bisection (brentq)"
+    return Design(loop, k, unit, text, sign * figure(k), search, ac.name, parameters, modes_at(k))
 
 
 def design_yaw_damper(
@@ -657,23 +572,14 @@ def design_yaw_damper(
     Raises
     ------
     DesignError
-        If no gain up to 10 reaches the target, or there roll and spiral are not separate real
-        roots or not Level 1.
+        If no gain up to 10 reaches the target, or there roll and spiral are not separate real roots or not Level 1.
     """
     from .handling import aircraft_class, level_roll, level_spiral
 
     klass = aircraft_class(getattr(ac, "aircraft_class", "") if klass is None else klass)
-    family = _Family(lambda k: yaw_damper(ac, k, washout, actuator), ac)
-    d = _design_search(
-        "yaw damper",
-        "rad/(rad/s)",
-        f"Dutch-roll zeta >= {target:g}, roll and spiral Level 1 (Category {category})",
-        family,
-        "dutch-roll",
-        target,
-        ac,
-        {"washout": washout, "actuator": actuator},
-    )
+    parameters = {"washout": washout, "actuator": actuator}
+    condition = f", roll and spiral Level 1 (Category {category})"
+    d = _design_search("yaw damper", lambda k: yaw_damper(ac, k, washout, actuator), target, ac, parameters, condition)
     roll, spiral = d.modes.get("roll"), d.modes.get("spiral")
     where = f"Class {klass}, Category {category}"
     if roll is None or spiral is None or roll.tau is None:  # the loop has joined the roll root to another
@@ -689,32 +595,12 @@ def design_pitch_damper(
     ac: AircraftData, target: float = SHORT_PERIOD_ZETA_TARGET, actuator: float = ELEVATOR_ACTUATOR_TAU
 ) -> Design:
     """The smallest pitch-damper gain that gives a short-period damping ratio of ``target``."""
-    family = _Family(lambda k: pitch_damper(ac, k, actuator), ac)
-    return _design_search(
-        "pitch damper",
-        "rad/(rad/s)",
-        f"short-period zeta >= {target:g}",
-        family,
-        "short-period",
-        target,
-        ac,
-        {"actuator": actuator},
-    )
+    return _design_search("pitch damper", lambda k: pitch_damper(ac, k, actuator), target, ac, {"actuator": actuator})
 
 
 def design_autothrottle(ac: AircraftData, target: float = PHUGOID_ZETA_TARGET, engine: float = ENGINE_TAU) -> Design:
     """The smallest autothrottle gain that gives a phugoid damping ratio of ``target``."""
-    family = _Family(lambda k: autothrottle(ac, k, engine), ac)
-    return _design_search(
-        "autothrottle",
-        "CTx per (u/U1)",
-        f"phugoid zeta >= {target:g}",
-        family,
-        "phugoid",
-        target,
-        ac,
-        {"engine": engine},
-    )
+    return _design_search("autothrottle", lambda k: autothrottle(ac, k, engine), target, ac, {"engine": engine})
 
 
 def design_attitude_hold(
@@ -729,17 +615,9 @@ def design_attitude_hold(
     ``rate_gain`` as inner loop (default the gain :func:`design_pitch_damper` finds for ``ac``).
     """
     Kq = _loop_gain(rate_gain, "pitch", ac, "rate_gain")
-    family = _Family(lambda k: attitude_hold(ac, k, Kq, actuator), ac)
+    parameters, condition = {"rate_gain": Kq, "actuator": actuator}, f" with the pitch damper (K_q = {Kq:.4g})"
     return _design_search(
-        "attitude hold",
-        "rad/rad",
-        f"short-period zeta >= {floor:g} with the pitch damper (K_q = {Kq:.4g})",
-        family,
-        "short-period",
-        floor,
-        ac,
-        {"rate_gain": Kq, "actuator": actuator},
-        decreasing=True,
+        "attitude hold", lambda k: attitude_hold(ac, k, Kq, actuator), floor, ac, parameters, condition, decreasing=True
     )
 
 
@@ -765,9 +643,7 @@ def _design(which: str, ac: AircraftData) -> Design:
     return found
 
 
-# --------------------------------------------------------------------------
-# Responses: turn entry and time to bank
-# --------------------------------------------------------------------------
+# ---- Responses: turn entry and time to bank ----
 def turn_entry(
     ac: AircraftData,
     t,
@@ -790,8 +666,7 @@ def turn_entry(
     bank, ramp : float
         The bank command, rad, ramped from 0 over ``ramp`` s from ``t = 0`` (``ramp <= 0``: a step).
     damper : bool
-        Rudder from :func:`yaw_damper` (``gain``, ``washout``, ``actuator`` as there), or fixed
-        at trim if False.
+        Rudder from :func:`yaw_damper` (``gain``, ``washout``, ``actuator`` as there), or fixed at trim if False.
     pilot : tuple of float
         ``(k_phi, k_p)``: :math:`\\delta_a = k_\\phi(\\phi_{cmd} - \\phi) - k_p p`.
 
@@ -811,15 +686,11 @@ def turn_entry(
     sys = _close([plane, pilot, _static(0.0, "phi_cmd", pedals, "pedals")], ["phi_cmd"], outputs, "turn", False)
     cmd = bank * np.clip(t / ramp, 0.0, 1.0) if ramp > 0 else np.full_like(t, bank)
     y = control.forced_response(sys, T=t, U=cmd).outputs
-    out = {"t": t, "phi_cmd": cmd}
-    out.update({name: np.asarray(y[i]) for i, name in enumerate(outputs)})
-    return out
+    return {"t": t, "phi_cmd": cmd} | {name: np.asarray(y[i]) for i, name in enumerate(outputs)}
 
 
 def coordinated_lateral(ac: AircraftData):
     """The lateral model with the rudder holding the sideslip at zero: a perfectly coordinated airplane.
-
-    The sideslip row of the lateral model, set to zero, gives the rudder at every instant.
 
     Returns
     -------
@@ -867,15 +738,13 @@ def time_to_bank(
     Parameters
     ----------
     ac : Aircraft
-    bank : float
-        The bank angle change, rad.
+    bank, t_end : float
+        The bank angle change, rad; the longest time searched, s.
     aileron : float, optional
         The aileron step, rad; default the data's travel ``ac.da_max``.
     system : control.StateSpace, optional
         A lateral system with input ``da`` and state ``phi`` (e.g. :func:`yaw_damper`,
         :func:`coordinated_lateral`); default the bare airplane with the rudder fixed.
-    t_end : float
-        Longest time searched, s.
 
     Returns
     -------

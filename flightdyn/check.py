@@ -5,18 +5,16 @@
 cannot be loaded raise :class:`~flightdyn.aircraft.DataError` instead.  The checks:
 
 * ISA: ``V`` against ``mach * a(h)`` (1 %), ``qbar`` against ``rho(h) V^2/2`` (0.5 %);
-* steady state: ``CL1`` against ``m g cos(gamma)/(qbar S)`` (2 %); ``CL0 + CLalpha alpha`` and
-  ``CD0 + CDalpha alpha`` against ``CL1`` and ``CD1`` when ``CL0``/``CD0`` are given (5 %); in
-  level flight ``CTx1`` against ``CD1`` (5 %) and ``CTxu/CTx1`` within -3.5 to 0; ``cg`` within
-  the chord; ``|alpha|`` up to 15 deg;
+* steady state: ``CL1`` against ``m g cos(gamma)/(qbar S)`` (2 %); ``CL0 + CLalpha alpha`` and ``CD0 + CDalpha alpha``
+  against ``CL1`` and ``CD1`` when ``CL0``/``CD0`` are given (5 %); in level flight ``CTx1`` against ``CD1`` (5 %)
+  and ``CTxu/CTx1`` within -3.5 to 0; ``cg`` within the chord; ``|alpha|`` up to 15 deg;
 * ``-Cmde/CLde`` against ``-Cmih/CLih``, the tail arm (25 %);
 * signs and ranges of the coefficients (:data:`RANGES`);
 * ``[propulsion]`` and ``[stations]``: asymmetric engines, thrust-to-weight outside 0.05 to 1.5,
   windmilling drag above a live engine's thrust, the pilot's seat not ahead of the last row;
 * a short-period, Dutch roll or roll mode with a root of non-negative real part (an error if the
   modes cannot be computed);
-* a run of four or more values (at least three distinct non-zero) repeated in the coefficient
-  tables (error).
+* a run of four or more values (at least three distinct non-zero) repeated in the coefficient tables (error).
 """
 
 from __future__ import annotations
@@ -106,8 +104,6 @@ RANGES: dict[str, tuple[float, float, str]] = {
     "CTx1": (0.0, 0.5, ""),
 }
 
-_TABLES = ("steady", "longitudinal", "lateral", "control")
-
 
 def _f(key: str) -> str:
     return f"{SECTION_OF[key]}.{key}"
@@ -153,8 +149,8 @@ def check(ac: Aircraft) -> list[Finding]:
     out: list[Finding] = []
     v = ac.values
 
-    def warn(code: str, keys, message: str) -> None:
-        out.append(Finding("warning", code, tuple(_f(k) for k in keys), message))
+    def warn(code: str, keys, message: str) -> None:  # keys: data keys or ``section.key`` fields
+        out.append(Finding("warning", code, tuple(k if "." in k else _f(k) for k in keys), message))
 
     # --- standard atmosphere -------------------------------------------------
     try:
@@ -167,9 +163,8 @@ def check(ac: Aircraft) -> list[Finding]:
             warn(
                 "isa-speed",
                 ("V", "mach", "h"),
-                f"V = {v['V']:.2f} m/s but mach x a(h) = {v['mach']:.3f} x {atm['a']:.2f} = "
-                f"{Vm:.2f} m/s in the ISA at {v['h']:.0f} m ({100 * (v['V'] / Vm - 1):+.2f} %, "
-                "tolerance 1 %)",
+                f"V = {v['V']:.2f} m/s but mach x a(h) = {v['mach']:.3f} x {atm['a']:.2f} = {Vm:.2f} m/s in the ISA at "
+                f"{v['h']:.0f} m ({100 * (v['V'] / Vm - 1):+.2f} %, tolerance 1 %)",
             )
         q_isa = 0.5 * atm["rho"] * v["V"] ** 2
         if _rel(v["qbar"], q_isa) > 0.005:
@@ -178,8 +173,7 @@ def check(ac: Aircraft) -> list[Finding]:
                 "isa-qbar",
                 ("qbar", "V", "h"),
                 f"qbar = {v['qbar']:.0f} N/m^2 but rho(h) V^2/2 = {q_isa:.0f} N/m^2 "
-                f"({100 * (v['qbar'] / q_isa - 1):+.2f} %, tolerance 0.5 %; "
-                f"gamma p M^2/2 = {q_mach:.0f} N/m^2)",
+                f"({100 * (v['qbar'] / q_isa - 1):+.2f} %, tolerance 0.5 %; gamma p M^2/2 = {q_mach:.0f} N/m^2)",
             )
 
     # --- steady state ----------------------------------------------------------
@@ -191,18 +185,16 @@ def check(ac: Aircraft) -> list[Finding]:
             f"CL1 = {v['CL1']:.4g} but m g cos(gamma)/(qbar S) = {cl_w:.4g} "
             f"({100 * (v['CL1'] / cl_w - 1):+.1f} %, tolerance 2 %)" + _unit_hint(v["CL1"] / cl_w),
         )
-    defaulted = ac.defaults
     for c0, ca, c1, name in (("CL0", "CLalpha", "CL1", "lift"), ("CD0", "CDalpha", "CD1", "drag")):
-        if c0 in defaulted:
+        if c0 in ac.defaults:
             continue
         lin = v[c0] + v[ca] * v["alpha"]
         if _rel(lin, v[c1]) > 0.05:
             warn(
                 f"{name}-polar",
                 (c0, ca, c1, "alpha"),
-                f"{c0} + {ca} alpha = {v[c0]:.4g} + {v[ca]:.4g} x {v['alpha']:.4g} = {lin:.4g} "
-                f"but {c1} = {v[c1]:.4g} ({100 * (lin / v[c1] - 1) if v[c1] else math.inf:+.1f} %, "
-                "tolerance 5 %)",
+                f"{c0} + {ca} alpha = {v[c0]:.4g} + {v[ca]:.4g} x {v['alpha']:.4g} = {lin:.4g} but {c1} = {v[c1]:.4g} "
+                f"({100 * (lin / v[c1] - 1) if v[c1] else math.inf:+.1f} %, tolerance 5 %)",
             )
     level = abs(v["gamma"]) < 1e-9
     if level and v["CD1"] > 0 and _rel(v["CTx1"], v["CD1"]) > 0.05:
@@ -240,31 +232,14 @@ def check(ac: Aircraft) -> list[Finding]:
         if lo <= x <= hi:
             continue
         bounds = f"[{lo:g}, {hi:g}]".replace("-1e-06]", "0)").replace("[1e-06", "(0")
-        msg = f"{key} = {x:.4g} is outside the typical range {bounds}"
-        if why:
-            msg += f" ({why})"
+        msg = f"{key} = {x:.4g} is outside the typical range {bounds}" + (f" ({why})" if why else "")
         per_deg = x * 180 / math.pi
         if lo <= per_deg <= hi and x != 0 and key not in ("CD0", "CL0", "CL1", "CD1", "CTx1"):
             msg += f"; if it was given per degree, per radian it is {per_deg:.4g}"
         warn("range", (key,), msg)
 
-    out.extend(_optional_sections(ac))
-
-    # --- repeated runs across the coefficient tables ---------------------------
-    seq = [(s, k, v[k]) for s in _TABLES for k in SCHEMA[s]]
-    out.extend(_repeated_runs(seq))
-    out.extend(_unstable_modes(ac))
-    return out
-
-
-def _optional_sections(ac: Aircraft) -> list[Finding]:
-    """The ``[propulsion]`` and ``[stations]`` sections: legal, but unusual for an airplane."""
-    out = []
-
-    def warn(code: str, fields: tuple[str, ...], message: str) -> None:
-        out.append(Finding("warning", code, fields, message))
-
-    prop = getattr(ac, "propulsion", None) or {}
+    # --- the optional sections: legal, but unusual for an airplane -------------
+    prop = ac.propulsion
     if prop:
         ys = prop["engine_y"]
         if abs(sum(ys)) > 0.01 * max(abs(y) for y in ys) and any(ys):
@@ -278,7 +253,7 @@ def _optional_sections(ac: Aircraft) -> list[Finding]:
         if not 0.05 <= tw <= 1.5:
             warn(
                 "thrust-weight",
-                ("propulsion.thrust_max", _f("m")),
+                ("propulsion.thrust_max", "m"),
                 f"the engines' thrust over the weight is {tw:.3g}, outside 0.05 to 1.5 (thrust_max is the "
                 "thrust of one engine, N)",
             )
@@ -289,7 +264,7 @@ def _optional_sections(ac: Aircraft) -> list[Finding]:
                 f"a failed engine's drag ({prop['windmill_drag']:.4g} N) exceeds a live engine's thrust "
                 f"({prop['thrust_max']:.4g} N)",
             )
-    st = getattr(ac, "stations", None) or {}
+    st = ac.stations
     if st and st["pilot_x"] <= st["aft_x"]:
         warn(
             "stations",
@@ -297,6 +272,10 @@ def _optional_sections(ac: Aircraft) -> list[Finding]:
             f"the pilot's seat (x = {st['pilot_x']:.3g} m) is not ahead of the last row (x = {st['aft_x']:.3g} "
             "m): x is positive forward",
         )
+
+    # --- repeated runs across the coefficient tables ---------------------------
+    out.extend(_repeated_runs(v))
+    out.extend(_unstable_modes(ac))
     return out
 
 
@@ -312,50 +291,41 @@ def _unstable_modes(ac: Aircraft) -> list[Finding]:
     """A warning for each mode that diverges where the specification allows no divergence."""
     from .modes import modes
 
-    out = []
     try:
         found = modes(ac)
     except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
         return [Finding("error", "modes", (), f"the modes cannot be computed from these data: {exc}")]
+    out = []
     for name, (clause, keys) in _NO_DIVERGENCE.items():
-        group = found["longitudinal"] if name == "short-period" else found["lateral"]
-        m = group.get(name)
-        if m is None:
-            continue
-        worst = max(z.real for z in m.eigenvalues)
+        m = found["longitudinal" if name == "short-period" else "lateral"].get(name)
+        worst = -math.inf if m is None else max(z.real for z in m.eigenvalues)
         if worst >= 0:
             doubles = f", doubling in {math.log(2) / worst:.3g} s" if worst > 0 else ""
-            out.append(
-                Finding(
-                    "warning",
-                    "unstable-mode",
-                    tuple(_f(k) for k in keys),
-                    f"the {name} diverges (root {worst:+.4g} 1/s{doubles}), which no level of MIL-F-8785C "
-                    f"allows: {clause}; look at {', '.join(keys)}",
-                )
+            message = (
+                f"the {name} diverges (root {worst:+.4g} 1/s{doubles}), which no level of MIL-F-8785C "
+                f"allows: {clause}; look at {', '.join(keys)}"
             )
+            out.append(Finding("warning", "unstable-mode", tuple(_f(k) for k in keys), message))
     return out
 
 
-def _repeated_runs(seq, min_len: int = 4) -> list[Finding]:
-    """Find maximal runs of equal values occurring twice in ``seq``."""
-    n = len(seq)
+def _repeated_runs(v, min_len: int = 4) -> list[Finding]:
+    """Find maximal runs of equal values occurring twice in the coefficient tables (data values ``v``)."""
+    seq: list[tuple[str, str, float]] = []
+    end: list[int] = []  # end[k]: the end of the table of seq[k] (a run stays within its table)
+    for s in ("steady", "longitudinal", "lateral", "control"):
+        seq += [(s, k, v[k]) for k in SCHEMA[s]]
+        end += [len(seq)] * len(SCHEMA[s])
     vals = [x for _, _, x in seq]
     found: list[Finding] = []
     covered: set[int] = set()
-    for j in range(n):
+    for j in range(len(seq)):
         if j in covered:
             continue
         best = None
         for i in range(j):
             L = 0
-            while (
-                j + L < n
-                and i + L < j
-                and vals[i + L] == vals[j + L]
-                and seq[i + L][0] == seq[i][0]
-                and seq[j + L][0] == seq[j][0]
-            ):
+            while i + L < min(j, end[i]) and j + L < end[j] and vals[i + L] == vals[j + L]:
                 L += 1
             if L >= min_len and len({x for x in vals[j : j + L] if x != 0}) >= 3 and (best is None or L > best[1]):
                 best = (i, L)
@@ -368,14 +338,9 @@ def _repeated_runs(seq, min_len: int = 4) -> list[Finding]:
         shown = ", ".join(f"{x:g}" for x in vals[j : j + L])
         if L == len(SCHEMA[seq[j][0]]):
             second = f"all of [{seq[j][0]}], {second},"
-        found.append(
-            Finding(
-                "error",
-                "repeated-run",
-                tuple(f"{s}.{k}" for s, k, _ in seq[j : j + L]),
-                f"the {L} values of {second} ({shown}) repeat {first} value for value: a table "
-                f"copied over another; the chance that {L} independent coefficients coincide "
-                "is negligible",
-            )
+        message = (
+            f"the {L} values of {second} ({shown}) repeat {first} value for value: a table copied over another; "
+            f"the chance that {L} independent coefficients coincide is negligible"
         )
+        found.append(Finding("error", "repeated-run", tuple(f"{s}.{k}" for s, k, _ in seq[j : j + L]), message))
     return found

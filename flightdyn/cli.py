@@ -57,15 +57,12 @@ def _mode_lines(doc: dict) -> list[str]:
         f"{'mode':<14}{'eigenvalue 1/s':>26}{'wn rad/s':>10}{'zeta':>9}{'period s':>10}"
         f"{'t_half s':>10}{'t_double s':>11}{'tau s':>9}"
     ]
+    widths = {"wn": 10, "zeta": 9, "period": 10, "t_half": 10, "t_double": 11, "tau": 9}
     for group in ("longitudinal", "lateral"):
         for name, m in doc[group].items():
             if m is None:
                 continue
-            lines.append(
-                f"{name:<14}{_eigen_text(m):>26}{_fmt(m['wn']):>10}{_fmt(m['zeta']):>9}"
-                f"{_fmt(m['period']):>10}{_fmt(m['t_half']):>10}{_fmt(m['t_double']):>11}"
-                f"{_fmt(m['tau']):>9}"
-            )
+            lines.append(f"{name:<14}{_eigen_text(m):>26}" + "".join(f"{_fmt(m[k]):>{w}}" for k, w in widths.items()))
             if m.get("kind") == "real-pair":
                 lines.append(f"{'':<14}{'(split into two real roots; figures of the less stable one)':>26}")
     return lines
@@ -79,19 +76,16 @@ def _augmentation(ac, args):
         return None, None
     from . import augmentation as au
 
-    designed = args.yaw_damper == _DESIGN
+    designed, text = args.yaw_damper == _DESIGN, args.yaw_damper
     if not designed:
-        text = args.yaw_damper
         gain = _number(text, f"--yaw-damper: K must be a number (rad of rudder per rad/s of yaw rate), not '{text}'")
-    washout, actuator = (
-        default
-        if text is None
-        else _number(text, f"{option}: TAU must be a time constant in s, 0 or more, not '{text}'", lambda x: x >= 0)
-        for text, option, default in (
-            (args.washout, "--washout", au.WASHOUT_TAU),
-            (args.actuator, "--actuator", au.RUDDER_ACTUATOR_TAU),
-        )
-    )
+
+    def tau(value, option, default):
+        error = f"{option}: TAU must be a time constant in s, 0 or more, not '{value}'"
+        return default if value is None else _number(value, error, lambda x: x >= 0)
+
+    washout = tau(args.washout, "--washout", au.WASHOUT_TAU)
+    actuator = tau(args.actuator, "--actuator", au.RUDDER_ACTUATOR_TAU)
     if designed:
         try:
             gain = au.design_yaw_damper(ac, washout=washout, actuator=actuator).gain
@@ -142,42 +136,25 @@ def _derivatives(ac, args):
 
 
 def _matrices(ac, args):
-    from .linear import (
-        LATERAL_INPUTS,
-        LATERAL_STATES,
-        LONGITUDINAL_INPUTS,
-        LONGITUDINAL_STATES,
-        STATE_UNITS,
-        lateral_matrices,
-        longitudinal_matrices,
-    )
+    from . import linear as li
 
+    lateral_states = li.LATERAL_STATES[: 5 if args.heading else 4]
     sets = {
-        "longitudinal": (longitudinal_matrices(ac), LONGITUDINAL_STATES, LONGITUDINAL_INPUTS),
-        "lateral": (
-            lateral_matrices(ac, heading=args.heading),
-            LATERAL_STATES[: 5 if args.heading else 4],
-            LATERAL_INPUTS,
-        ),
+        "longitudinal": (li.longitudinal_matrices(ac), li.LONGITUDINAL_STATES, li.LONGITUDINAL_INPUTS),
+        "lateral": (li.lateral_matrices(ac, heading=args.heading), lateral_states, li.LATERAL_INPUTS),
     }
     if args.json:
         out = {"aircraft": ac.name}
         for name, ((A, B), states, inputs) in sets.items():
-            out[name] = {
-                "states": list(states),
-                "inputs": list(inputs),
-                "units": {s: STATE_UNITS[s] for s in (*states, *inputs)},
-                "A": A.tolist(),
-                "B": B.tolist(),
-            }
+            units = {s: li.STATE_UNITS[s] for s in (*states, *inputs)}
+            out[name] = dict(states=list(states), inputs=list(inputs), units=units, A=A.tolist(), B=B.tolist())
         return out
     lines = [ac.name]
     for name, ((A, B), states, inputs) in sets.items():
-        head = "".join(f"{s:>12}" for s in states)
-        lines += ["", f"{name}: xdot = A x + B u", f"{'A':<8}{head}"]
-        lines += [f"{s:<8}" + "".join(f"{x:>12.5g}" for x in row) for s, row in zip(states, A)]
-        lines += ["", f"{'B':<8}" + "".join(f"{s:>12}" for s in inputs)]
-        lines += [f"{s:<8}" + "".join(f"{x:>12.5g}" for x in row) for s, row in zip(states, B)]
+        lines += ["", f"{name}: xdot = A x + B u"]
+        for label, M, columns in (("A", A, states), ("B", B, inputs)):
+            lines += ([""] if label == "B" else []) + [f"{label:<8}" + "".join(f"{s:>12}" for s in columns)]
+            lines += [f"{s:<8}" + "".join(f"{x:>12.5g}" for x in row) for s, row in zip(states, M)]
     return "\n".join(lines)
 
 
@@ -186,15 +163,11 @@ def _check(ac, args):
 
     findings = check(ac)
     n_err = sum(f.severity == "error" for f in findings)
+    n_warn = len(findings) - n_err
     if args.json:
-        doc = {
-            "aircraft": ac.name,
-            "errors": n_err,
-            "warnings": len(findings) - n_err,
-            "findings": [f.as_dict() for f in findings],
-        }
+        doc = {"aircraft": ac.name, "errors": n_err, "warnings": n_warn, "findings": [f.as_dict() for f in findings]}
     else:
-        doc = "\n".join([ac.name, "", *map(str, findings), f"{n_err} error(s), {len(findings) - n_err} warning(s)"])
+        doc = "\n".join([ac.name, "", *map(str, findings), f"{n_err} error(s), {n_warn} warning(s)"])
     return doc, (EXIT_FINDINGS if n_err else EXIT_OK)
 
 
@@ -278,17 +251,9 @@ def _animate(ac, args):
         except RuntimeError as exc:  # rerun's own errors
             raise UsageError(f"animate: cannot write {path}: {str(exc).splitlines()[0]}") from None
         rec = recordings.RECORDINGS[name]
+        shown = {"title": rec.title, "kind": rec.kind, "mode": rec.mode or None, "duration": rec.duration}
         written.append(
-            {
-                "file": str(path),
-                "recording": name,
-                "title": rec.title,
-                "kind": rec.kind,
-                "mode": rec.mode or None,
-                "duration": rec.duration,
-                "speedup": rec.speedup,
-                "bytes": path.stat().st_size,
-            }
+            {"file": str(path), "recording": name, **shown, "speedup": rec.speedup, "bytes": path.stat().st_size}
         )
     if args.json:
         return {"aircraft": ac.name, "recordings": written}
@@ -370,19 +335,18 @@ def _engine_out(ac, args, speed):
     if not t.feasible:
         return None, EXIT_DATA
     deg = math.degrees
-    return "\n".join(
-        [
-            f"{ac.name}: engine {n} out, the others at maximum thrust ({t.thrust_live:.0f} N together), "
-            f"steady straight flight at {t.speed:.2f} m/s",
-            "",
-            f"{'bank phi':<14}{t.phi:>12.6f} rad  ({deg(t.phi):.2f} deg, positive right wing down)",
-            f"{'sideslip beta':<14}{t.beta:>12.6f} rad  ({deg(t.beta):.2f} deg)",
-            f"{'aileron da':<14}{t.da:>12.6f} rad  ({deg(t.da):.2f} deg)",
-            f"{'rudder dr':<14}{t.dr:>12.6f} rad  ({deg(t.dr):.2f} deg)",
-            f"{'yawing moment':<14}{t.yawing_moment:>12.0f} N m  (of the thrust; the failed engine {t.arm:.2f} m "
-            "from the plane of symmetry)",
-        ]
-    )
+    lines = [
+        f"{ac.name}: engine {n} out, the others at maximum thrust ({t.thrust_live:.0f} N together), "
+        f"steady straight flight at {t.speed:.2f} m/s",
+        "",
+        f"{'bank phi':<14}{t.phi:>12.6f} rad  ({deg(t.phi):.2f} deg, positive right wing down)",
+        f"{'sideslip beta':<14}{t.beta:>12.6f} rad  ({deg(t.beta):.2f} deg)",
+        f"{'aileron da':<14}{t.da:>12.6f} rad  ({deg(t.da):.2f} deg)",
+        f"{'rudder dr':<14}{t.dr:>12.6f} rad  ({deg(t.dr):.2f} deg)",
+        f"{'yawing moment':<14}{t.yawing_moment:>12.0f} N m  (of the thrust; the failed engine {t.arm:.2f} m "
+        "from the plane of symmetry)",
+    ]
+    return "\n".join(lines)
 
 
 def _vmc(ac, args):
@@ -396,20 +360,18 @@ def _vmc(ac, args):
     if args.json:
         return m.as_dict()
     how = "the most favourable bank up to 5 deg" if bank is None else "the bank given"
-    return "\n".join(
-        [
-            f"{ac.name}: minimum control speed in the air, engine {m.engine} failed, the others at "
-            f"{m.thrust:.0f} N each",
-            "",
-            f"{'vmca':<10}{m.vmca:>10.2f} m/s  ({m.vmca / 0.514444:.1f} kt true airspeed at the data's altitude)",
-            f"{'bank':<10}{math.degrees(m.bank):>10.2f} deg  ({how})",
-            f"{'limiting':<10}{m.limiting:>10}  (at their limit: {', '.join(m.at_limit)})",
-            f"{'rudder':<10}{math.degrees(m.trim.dr):>10.2f} deg",
-            f"{'aileron':<10}{math.degrees(m.trim.da):>10.2f} deg",
-            f"{'sideslip':<10}{math.degrees(m.trim.beta):>10.2f} deg",
-            f"{'arm':<10}{m.arm:>10.2f} m  (the failed engine from the plane of symmetry)",
-        ]
-    )
+    lines = [
+        f"{ac.name}: minimum control speed in the air, engine {m.engine} failed, the others at {m.thrust:.0f} N each",
+        "",
+        f"{'vmca':<10}{m.vmca:>10.2f} m/s  ({m.vmca / 0.514444:.1f} kt true airspeed at the data's altitude)",
+        f"{'bank':<10}{math.degrees(m.bank):>10.2f} deg  ({how})",
+        f"{'limiting':<10}{m.limiting:>10}  (at their limit: {', '.join(m.at_limit)})",
+        f"{'rudder':<10}{math.degrees(m.trim.dr):>10.2f} deg",
+        f"{'aileron':<10}{math.degrees(m.trim.da):>10.2f} deg",
+        f"{'sideslip':<10}{math.degrees(m.trim.beta):>10.2f} deg",
+        f"{'arm':<10}{m.arm:>10.2f} m  (the failed engine from the plane of symmetry)",
+    ]
+    return "\n".join(lines)
 
 
 def _trim(ac, args):
@@ -434,22 +396,22 @@ def _trim(ac, args):
         return doc
     at = "the data's speed" if speed is None else "the given speed"
     name = {"ih": "stabiliser ih", "de": "elevator de"}[t.surface]
-    return "\n".join(
-        [
-            f"{ac.name}: steady level flight at {t.speed:.2f} m/s ({at}), trimmed with the {name}",
-            "",
-            f"{'alpha':<8}{doc['alpha']:>12.6f} rad  ({math.degrees(doc['alpha']):.3f} deg)",
-            f"{t.surface:<8}{doc[t.surface]:>12.6f} rad  ({math.degrees(doc[t.surface]):.3f} deg)",
-            f"{'CL':<8}{doc['CL']:>12.6f}",
-            f"{'CTx':<8}{doc['CTx']:>12.6f}",
-            f"{'thrust':<8}{doc['thrust']:>12.1f} N",
-        ]
-    )
+    lines = [
+        f"{ac.name}: steady level flight at {t.speed:.2f} m/s ({at}), trimmed with the {name}",
+        "",
+        f"{'alpha':<8}{doc['alpha']:>12.6f} rad  ({math.degrees(doc['alpha']):.3f} deg)",
+        f"{t.surface:<8}{doc[t.surface]:>12.6f} rad  ({math.degrees(doc[t.surface]):.3f} deg)",
+        f"{'CL':<8}{doc['CL']:>12.6f}",
+        f"{'CTx':<8}{doc['CTx']:>12.6f}",
+        f"{'thrust':<8}{doc['thrust']:>12.1f} N",
+    ]
+    return "\n".join(lines)
 
 
 def _turbulence(ac, args):
     from . import augmentation as au
     from . import turbulence as tb
+    from .linear import STATE_UNITS
 
     def number(text, option, what, positive=False):
         error = f"turbulence: {option} must be {what}, not '{text}'"
@@ -459,35 +421,28 @@ def _turbulence(ac, args):
     leveller = (
         0.0 if args.wings_leveller is None else number(args.wings_leveller, "--wings-leveller", "a gain, 0 or more")
     )
-    gains = {}
+    gains = dict.fromkeys(("yaw_damper", "pitch_damper"))
     for key, option, design in (
         ("yaw_damper", "--yaw-damper", au.design_yaw_damper),
         ("pitch_damper", "--pitch-damper", au.design_pitch_damper),
     ):
         text = getattr(args, key)
-        if text is None:
-            gains[key] = None
-        elif text == _DESIGN:
+        if text == _DESIGN:
             try:
                 gains[key] = design(ac).gain
             except au.DesignError as exc:
                 raise UsageError(
                     f"turbulence: {option}: no gain designed for {ac.name}: {exc}; give the gain K ({option} K)"
                 ) from None
-        else:
+        elif text is not None:
             gains[key] = number(text, option, "a gain K, a number 0 or more")
     try:
         dr = tb.dryden(ac, args.intensity, height)
     except ValueError as exc:
         raise UsageError(f"turbulence: {exc}") from None
+    closed = {key: False if gain is None else gain for key, gain in gains.items()}
     try:
-        sys_ = tb.turbulence_model(
-            ac,
-            turbulence=dr,
-            yaw_damper=False if gains["yaw_damper"] is None else gains["yaw_damper"],
-            pitch_damper=False if gains["pitch_damper"] is None else gains["pitch_damper"],
-            wings_leveller=leveller,
-        )
+        sys_ = tb.turbulence_model(ac, turbulence=dr, **closed, wings_leveller=leveller)
     except tb.TurbulenceError as exc:
         raise UsageError(f"turbulence: {exc}") from None
     lon_names = [*tb.LONGITUDINAL_STATES, "nz_cg", "nz_pilot", "nz_aft"]
@@ -503,15 +458,8 @@ def _turbulence(ac, args):
         rms.update(found)
     doc = {
         "aircraft": ac.name,
-        "intensity": dr.intensity,
-        "height": dr.height,
-        "regime": dr.regime,
-        "speed": dr.speed,
-        "scale_lengths": dr.scale_lengths,
-        "sigmas": dr.sigmas,
-        "sigma_p": dr.sigma_p,
-        "yaw_damper": gains["yaw_damper"],
-        "pitch_damper": gains["pitch_damper"],
+        **{k: getattr(dr, k) for k in ("intensity", "height", "regime", "speed", "scale_lengths", "sigmas", "sigma_p")},
+        **gains,
         "wings_leveller": leveller,
         "rms": {name: rms[name] for name in tb.OUTPUTS},
         "method": "lyapunov",
@@ -520,8 +468,6 @@ def _turbulence(ac, args):
         doc["unstable"] = unstable
     if args.json:
         return doc
-    units = {"u": "m/s", "alpha": "rad", "q": "rad/s", "theta": "rad", "beta": "rad", "p": "rad/s", "r": "rad/s"}
-    units["phi"] = "rad"
     loops = [
         f"{label} K = {gains[key]:.4g}"
         for key, label in (("yaw_damper", "yaw damper"), ("pitch_damper", "pitch damper"))
@@ -537,11 +483,8 @@ def _turbulence(ac, args):
         "",
         f"{'output':<10}{'RMS':>12}  unit",
     ]
-    for name in tb.OUTPUTS:
-        v = rms[name]
-        lines.append(f"{name:<10}{'-' if v is None else format(v, '.4g'):>12}  {units.get(name, 'g')}")
-    for group, text in unstable.items():
-        lines.append(f"{group}: no steady RMS: {text}")
+    lines += [f"{name:<10}{_fmt(rms[name]):>12}  {STATE_UNITS.get(name, 'g')}" for name in tb.OUTPUTS]
+    lines += [f"{group}: no steady RMS: {text}" for group, text in unstable.items()]
     return "\n".join(lines)
 
 
@@ -559,12 +502,6 @@ def _list(args):
     lines = [f"{'name':<28}{'h m':>8}{'Mach':>7}{'V m/s':>8}  aircraft"]
     lines += [f"{s['name']:<28}{s['h']:>8.0f}{s['mach']:>7.3f}{s['V']:>8.1f}  {s['aircraft']}" for s in sets]
     return "\n".join(lines)
-
-
-def _version() -> str:
-    from . import __version__
-
-    return f"flightdyn {__version__}"
 
 
 #: ``--yaw-damper`` given without K: a gain designed for the airplane given.
@@ -586,14 +523,10 @@ def _yaw_damper_options(sp) -> None:
         "Category B (flightdyn.augmentation.design_yaw_damper); the gain is printed",
     )
     sp.add_argument(
-        "--washout",
-        metavar="TAU",
-        help="washout time constant of the yaw damper, s; 0: no washout (default: 3 s)",
+        "--washout", metavar="TAU", help="washout time constant of the yaw damper, s; 0: no washout (default: 3 s)"
     )
     sp.add_argument(
-        "--actuator",
-        metavar="TAU",
-        help="rudder actuator time constant, s; 0: an ideal actuator (default: 0.1 s)",
+        "--actuator", metavar="TAU", help="rudder actuator time constant, s; 0: an ideal actuator (default: 0.1 s)"
     )
 
 
@@ -603,7 +536,10 @@ def _parser() -> argparse.ArgumentParser:
         description="Small-perturbation flight dynamics of an aircraft "
         "data set. AIRCRAFT is a bundled name (" + ", ".join(bundled()) + ") or the path of a TOML data file.",
     )
-    p.add_argument("--version", action="version", version=_version())
+    from . import __version__
+    from . import recordings as rec
+
+    p.add_argument("--version", action="version", version=f"flightdyn {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="SUBCOMMAND")
 
     def add(name, helptext, func, aircraft=True):
@@ -628,7 +564,6 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument(
         "--surface",
         choices=("ih", "de"),
-        default=None,
         help="the surface that trims: ih the stabiliser, de the elevator (default: the stabiliser if the data "
         "give one, Cmih non-zero, as the 747's; else the elevator)",
     )
@@ -699,8 +634,6 @@ def _parser() -> argparse.ArgumentParser:
         metavar="K",
         help="hold the wings level, da = -K phi (rad/rad): needed where the spiral diverges (default: none)",
     )
-    from . import recordings as rec
-
     an = add(
         "animate", "rerun recordings of the airplane's modes and responses (open them with `rerun FILE.rrd`)", _animate
     )

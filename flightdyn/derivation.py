@@ -35,33 +35,11 @@ from .derivatives import UNITS, dimensional_derivatives, stability_inertia
 from .notation import derivative_latex
 
 __all__ = [
-    "SYMBOLS",
-    "DERIVATIVE_SYMBOLS",
-    "Step",
-    "StateSpaceForm",
-    "Derivation",
-    "newton_euler",
-    "perturb",
-    "small_angle",
-    "small_angle_expr",
-    "linearise",
-    "linearise_expr",
-    "tidy",
-    "wings_level",
-    "stability_axes",
-    "wind_axes",
-    "force_model",
-    "state_space",
-    "descriptor_form",
-    "derive",
-    "numeric_values",
-    "evaluate",
-    "residual",
-    "is_zero",
-    "unit_of",
-    "term_units",
-    "dimensionally_consistent",
-]
+    "SYMBOLS", "DERIVATIVE_SYMBOLS", "Step", "StateSpaceForm", "Derivation", "newton_euler", "perturb", "small_angle",
+    "small_angle_expr", "linearise", "linearise_expr", "tidy", "wings_level", "stability_axes", "wind_axes",
+    "force_model", "state_space", "descriptor_form", "derive", "numeric_values", "evaluate", "residual", "is_zero",
+    "unit_of", "term_units", "dimensionally_consistent",
+]  # fmt: skip
 
 
 def _sym(name: str, **assumptions) -> sp.Symbol:

@@ -18,15 +18,9 @@ from .aircraft import AircraftData
 from .notation import derivative_latex
 
 __all__ = [
-    "UNITS",
-    "LATEX",
-    "LONGITUDINAL",
-    "LATERAL",
-    "stability_inertia",
-    "inertia_rotation",
-    "dimensional_derivatives",
+    "UNITS", "LATEX", "LONGITUDINAL", "LATERAL", "stability_inertia", "inertia_rotation", "dimensional_derivatives",
     "primed_derivatives",
-]
+]  # fmt: skip
 
 #: SI units of every dimensional derivative (states u [m/s], alpha, beta [rad],
 #: p, q, r [rad/s], controls [rad]).

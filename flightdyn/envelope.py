@@ -18,14 +18,8 @@ from .equilibrium import loading
 from .sweep import SweepResult, batch_aircraft, sweep
 
 __all__ = [
-    "Condition",
-    "CONDITIONS",
-    "LEVEL_MODES",
-    "UNRATED_CODE",
-    "LevelMap",
-    "sweep_levels",
-    "level_map",
-]
+    "Condition", "CONDITIONS", "LEVEL_MODES", "UNRATED_CODE", "LevelMap", "sweep_levels", "level_map",
+]  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -1,23 +1,21 @@
-"""Static stability and trim: neutral and manoeuvre points, trim at any speed, lateral trim,
-engine out, and the centre of gravity moved.
+"""Static stability and trim: neutral and manoeuvre points, trim at any speed, lateral trim, engine out, and the centre
+of gravity moved.
 
-Steady-flight balances from the data's coefficients and derivatives (stability axes, per rad).
-The functions take an :class:`~flightdyn.aircraft.Aircraft`; most accept arrays of speeds,
-sideslips, turn rates or centre-of-gravity positions and return arrays of their shape.
+Steady-flight balances from the data's coefficients and derivatives (stability axes, per rad). The functions take an
+:class:`~flightdyn.aircraft.Aircraft`; most accept arrays of speeds, sideslips, turn rates or centre-of-gravity
+positions and return arrays of their shape.
 
 Conventions
 -----------
-* Chordwise positions are fractions of :math:`\\bar c` aft of the leading edge of the mean
-  aerodynamic chord, like the data's ``cg``; :math:`\\Delta x` = (new - old cg)/:math:`\\bar c`,
-  positive aft, along the stability x axis of the data's flight condition.
+* Chordwise positions are fractions of :math:`\\bar c` aft of the leading edge of the mean aerodynamic chord, like the
+  data's ``cg``; :math:`\\Delta x` = (new - old cg)/:math:`\\bar c`, positive aft, along the stability x axis of the
+  data's flight condition.
 * The force whose moment moves with the centre of gravity is the normal force,
   :math:`C_{N_\\alpha} = C_{L_\\alpha} + C_{D_1}`, :math:`C_{N_X} = C_{L_X}` for the other variables.
-* Trim is steady straight flight at the data's altitude, weight, air density and flight-path angle
-  :math:`\\gamma_1`, wings level; the trimming surface is ``"ih"`` (stabiliser, elevator at zero) or
-  ``"de"`` (elevator, stabiliser at zero).
-* The data's ``[limits]`` (``de_min``/``de_max``, ``ih_min``/``ih_max``, ``da_max``, ``dr_max``,
-  ``alpha_max``; infinite when absent) decide feasibility: :func:`trim` raises :class:`TrimError`,
-  and results carry a ``feasible`` mask.
+* Trim is steady straight flight at the data's altitude, weight, air density and flight-path angle :math:`\\gamma_1`,
+  wings level, trimmed by ``"ih"`` (stabiliser, elevator at zero) or ``"de"`` (elevator, stabiliser at zero).
+* The data's ``[limits]`` (``de_min``/``de_max``, ``ih_min``/``ih_max``, ``da_max``, ``dr_max``, ``alpha_max``;
+  infinite when absent) decide feasibility: :func:`trim` raises :class:`TrimError`, results carry a ``feasible`` mask.
 """
 
 from __future__ import annotations
@@ -31,51 +29,16 @@ import numpy as np
 from .aircraft import AircraftData
 
 __all__ = [
-    "SURFACES",
-    "default_surface",
-    "TrimError",
-    "TrimLimitError",
-    "TrimWarning",
-    "SANITY",
-    "MACH_VALIDITY",
-    "normal_force_slope",
-    "neutral_point",
-    "static_margin",
-    "relative_density",
-    "manoeuvre_point",
-    "elevator_per_g",
-    "pull_up",
-    "TrimPoint",
-    "trim",
-    "speed_stability",
-    "Sideslip",
-    "sideslip_per_beta",
-    "steady_sideslip",
-    "crosswind",
-    "max_crosswind",
-    "Turn",
-    "coordinated_turn",
-    "cg_transfer",
-    "loading",
-    "VMCA_BANK_MAX",
-    "PropulsionError",
-    "EngineOut",
-    "critical_engine",
-    "asymmetric_yawing_moment",
-    "engine_out",
-    "zero_sideslip_bank",
-    "MinimumControlSpeed",
-    "vmca",
-    "downwash_gradient",
-    "tail_buildup",
-    "stick_free_neutral_point",
-    "stick_force_per_speed",
-    "drag_polar",
-    "thrust_required",
-    "minimum_drag_speed",
-    "munk_fuselage",
-    "stick_force_per_g",
-]
+    "SURFACES", "default_surface", "TrimError", "TrimLimitError", "TrimWarning", "SANITY", "MACH_VALIDITY",
+    "normal_force_slope", "neutral_point", "static_margin", "relative_density", "manoeuvre_point", "elevator_per_g",
+    "pull_up", "TrimPoint", "trim", "speed_stability",
+    "Sideslip", "sideslip_per_beta", "steady_sideslip", "crosswind", "max_crosswind", "Turn", "coordinated_turn",
+    "cg_transfer", "loading",
+    "VMCA_BANK_MAX", "PropulsionError", "EngineOut", "critical_engine", "asymmetric_yawing_moment", "engine_out",
+    "zero_sideslip_bank", "MinimumControlSpeed", "vmca",
+    "downwash_gradient", "tail_buildup", "stick_free_neutral_point", "stick_force_per_speed", "drag_polar",
+    "thrust_required", "minimum_drag_speed", "munk_fuselage", "stick_force_per_g",
+]  # fmt: skip
 
 #: The surfaces that can trim in pitch: the stabiliser and the elevator.
 SURFACES = ("ih", "de")
@@ -83,8 +46,8 @@ _NAMES = {"ih": "the stabiliser", "de": "the elevator"}
 
 
 class TrimError(ValueError):
-    """No steady flight: beyond the data's limits or :data:`SANITY`, a drag coefficient of 0 or less, a
-    surface that cannot trim, or no root found by :class:`flightdyn.nonlinear.NonlinearModel`."""
+    """No steady flight: beyond the data's limits or :data:`SANITY`, a drag coefficient of 0 or less, a surface that
+    cannot trim, or no root found by :class:`flightdyn.nonlinear.NonlinearModel`."""
 
 
 #: The earlier name of :class:`TrimError`, kept for code written against it.
@@ -92,20 +55,18 @@ TrimLimitError = TrimError
 
 
 class TrimWarning(UserWarning):
-    """A single-speed trim whose Mach number is farther than :data:`MACH_VALIDITY` from the data's
-    (arrays of speeds do not warn)."""
+    """A single-speed trim more than :data:`MACH_VALIDITY` off the data's Mach number (arrays of speeds do not warn)."""
 
 
-#: Bounds applied to every trim, with or without ``[limits]``: largest angle of attack (deg),
-#: trimming-surface deflection (deg) and lift coefficient.
+#: Bounds on every trim, even without ``[limits]``: largest angle of attack and trimming-surface deflection (deg), CL.
 SANITY = {"alpha_deg": 30.0, "deflection_deg": 35.0, "CL": 3.5}
 #: Largest difference from the data's Mach number before a single-speed :func:`trim` warns.
 MACH_VALIDITY = 0.15
 
 
-def _out(x):
-    """A float for a scalar, else an array."""
-    return float(x) if np.ndim(x) == 0 else np.asarray(x)
+def _out(x, kind=float):
+    """``kind(x)`` for a scalar, else an array."""
+    return kind(x) if np.ndim(x) == 0 else np.asarray(x)
 
 
 def default_surface(ac: AircraftData) -> str:
@@ -126,15 +87,6 @@ def _surface(surface: str, ac: AircraftData | None = None) -> str:
     return surface
 
 
-def _deg(x) -> float:
-    return math.degrees(float(x))
-
-
-def _mask(ok):
-    """A bool for a scalar mask, else the array."""
-    return bool(ok) if np.ndim(ok) == 0 else ok
-
-
 def _density(ac: AircraftData):
     """The data's air density :math:`\\rho = 2\\bar q/U_1^2`."""
     return 2.0 * ac.qbar / ac.V**2
@@ -145,20 +97,17 @@ def _control(ac: AircraftData, s: str) -> tuple:
     return tuple(getattr(ac, c + s) for c in ("CL", "Cm", "CD"))
 
 
-def _travel(ac: AircraftData, s: str) -> tuple:
-    """The pitch surface's limits ``(min, max)``, rad."""
-    return getattr(ac, f"{s}_min"), getattr(ac, f"{s}_max")
-
-
 def _solve(a, b, c, d, r1, r2):
     """``(x, y)`` of :math:`ax + by = r_1`, :math:`cx + dy = r_2` (Cramer's rule)."""
     det = a * d - b * c
     return (r1 * d - b * r2) / det, (a * r2 - c * r1) / det
 
 
-# --------------------------------------------------------------------------
-# Static stability: neutral point, manoeuvre point, elevator per g
-# --------------------------------------------------------------------------
+def _weight_coefficient(ac: AircraftData, qbar=None):
+    """:math:`W\\cos\\gamma_1/(\\bar q S)`."""
+    return ac.m * ac.g * np.cos(ac.gamma) / ((ac.qbar if qbar is None else qbar) * ac.S)
+
+
 def normal_force_slope(ac: AircraftData):
     """The normal-force slope :math:`C_{N_\\alpha} = C_{L_\\alpha} + C_{D_1}`, per rad."""
     return ac.CLalpha + ac.CD1
@@ -167,8 +116,8 @@ def normal_force_slope(ac: AircraftData):
 def neutral_point(ac: AircraftData):
     """The stick-fixed neutral point, fraction of :math:`\\bar c` aft of the leading edge.
 
-    :math:`x_{np} = x_{cg} - (C_{m_\\alpha} + C_{m_{T_\\alpha}})/(C_{L_\\alpha} + C_{D_1})`: where the
-    pitch stiffness, transferred as in :func:`cg_transfer`, vanishes (rigid, stick fixed).
+    :math:`x_{np} = x_{cg} - (C_{m_\\alpha} + C_{m_{T_\\alpha}})/(C_{L_\\alpha} + C_{D_1})`: where the pitch stiffness,
+    transferred as in :func:`cg_transfer`, vanishes (rigid, stick fixed).
 
     >>> import flightdyn as fd
     >>> round(neutral_point(fd.load("b747-200-cruise")), 4)
@@ -187,21 +136,14 @@ def relative_density(ac: AircraftData):
     return 2.0 * ac.m / (_density(ac) * ac.S * ac.cbar)
 
 
-def _weight_coefficient(ac: AircraftData, qbar=None):
-    """:math:`W\\cos\\gamma_1/(\\bar q S)`."""
-    q = ac.qbar if qbar is None else qbar
-    return ac.m * ac.g * np.cos(ac.gamma) / (q * ac.S)
-
-
 def manoeuvre_point(ac: AircraftData):
     """The stick-fixed manoeuvre point, fraction of :math:`\\bar c`: where :func:`elevator_per_g` is zero.
 
     :math:`x_m = x_{np} - C_{m_q,np}/2\\mu`, with the pitch damping about the neutral point
-    :math:`C_{m_q,np} = C_{m_q} - (C_{m_\\alpha} + C_{m_{T_\\alpha}})C_{L_q}/C_{N_\\alpha}` and :math:`\\mu`
-    of :func:`relative_density`.
+    :math:`C_{m_q,np} = C_{m_q} - (C_{m_\\alpha} + C_{m_{T_\\alpha}})C_{L_q}/C_{N_\\alpha}` and :math:`\\mu` of
+    :func:`relative_density`.
     """
-    cma = ac.Cmalpha + ac.CmTalpha
-    cmq_np = ac.Cmq - cma * ac.CLq / normal_force_slope(ac)
+    cmq_np = ac.Cmq - (ac.Cmalpha + ac.CmTalpha) * ac.CLq / normal_force_slope(ac)
     return neutral_point(ac) - cmq_np / (2.0 * relative_density(ac))
 
 
@@ -214,13 +156,9 @@ def _pitch_matrix(ac: AircraftData, surface: str):
 def pull_up(ac: AircraftData, load_factor, surface: str = "de") -> dict:
     """The steady pull-up at constant speed: angle of attack and surface increments from straight flight.
 
-    Solves, for the pitch rate :math:`q = g(n - 1)/U_1` and :math:`\\hat q = q\\bar c/2U_1`,
-
-    .. math::
-        C_{N_\\alpha}\\Delta\\alpha + C_{L_\\delta}\\Delta\\delta = (n-1)C_W - C_{L_q}\\hat q, \\qquad
-        (C_{m_\\alpha} + C_{m_{T_\\alpha}})\\Delta\\alpha + C_{m_\\delta}\\Delta\\delta = -C_{m_q}\\hat q ,
-
-    with :math:`C_W = W\\cos\\gamma_1/\\bar q S`.
+    Solves :math:`C_{N_\\alpha}\\Delta\\alpha + C_{L_\\delta}\\Delta\\delta = (n-1)C_W - C_{L_q}\\hat q` and
+    :math:`(C_{m_\\alpha} + C_{m_{T_\\alpha}})\\Delta\\alpha + C_{m_\\delta}\\Delta\\delta = -C_{m_q}\\hat q`, for the
+    pitch rate :math:`q = g(n - 1)/U_1`, :math:`\\hat q = q\\bar c/2U_1` and :math:`C_W = W\\cos\\gamma_1/\\bar q S`.
 
     Parameters
     ----------
@@ -244,16 +182,10 @@ def pull_up(ac: AircraftData, load_factor, surface: str = "de") -> dict:
 
 
 def elevator_per_g(ac: AircraftData, surface: str = "de"):
-    """Surface angle per g of a steady pull-up (:func:`pull_up`), rad per g; negative is trailing edge up.
-
-    Zero with the centre of gravity at the :func:`manoeuvre_point`.
-    """
+    """Surface angle per g of a steady pull-up (:func:`pull_up`), rad per g; negative is trailing edge up."""
     return pull_up(ac, 2.0, surface)["deflection"]
 
 
-# --------------------------------------------------------------------------
-# Trim in steady straight flight
-# --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class TrimPoint:
     """Steady straight flight at one speed or at an array of speeds (then every field is an array).
@@ -264,20 +196,15 @@ class TrimPoint:
         The data set's name.
     surface : {"ih", "de"}
         The surface that trims (the other is at zero).
-    speed : float or numpy.ndarray
-        True airspeed, m/s.
-    alpha : float or numpy.ndarray
-        Angle of attack of the reference line the data's :math:`C_{L_0}, C_{m_0}` refer to, rad.
-    deflection : float or numpy.ndarray
-        The trimming surface, rad (positive trailing edge down).
+    speed, qbar, mach : float or numpy.ndarray
+        True airspeed (m/s); dynamic pressure (Pa) and Mach number at the data's density and temperature.
+    alpha, deflection : float or numpy.ndarray
+        Angle of attack of the reference line the data's :math:`C_{L_0}, C_{m_0}` refer to, and the trimming surface
+        (positive trailing edge down), rad.
     CL, CD : float or numpy.ndarray
         Lift and drag coefficients.
-    CTx : float or numpy.ndarray
-        Thrust coefficient :math:`T/\\bar q S`.
-    thrust : float or numpy.ndarray
-        Thrust, N.
-    qbar, mach : float or numpy.ndarray
-        Dynamic pressure (Pa) and Mach number, at the data's density and temperature.
+    CTx, thrust : float or numpy.ndarray
+        Thrust coefficient :math:`T/\\bar q S` and thrust, N.
     feasible : bool or numpy.ndarray
         Trimmable within the data's limits and :data:`SANITY` (:attr:`violations` says why not).
     violations : tuple of str
@@ -285,8 +212,7 @@ class TrimPoint:
     Cm : float or numpy.ndarray
         Aerodynamic pitching-moment coefficient (balancing the thrust's moment).
     residual : float
-        Largest acceleration left by the nonlinear model's root-finder, m/s² or rad/s²
-        (0 from :func:`trim`).
+        Largest acceleration left by the nonlinear model's root-finder, m/s² or rad/s² (0 from :func:`trim`).
     data : Aircraft
         The aircraft as given (not compared, not shown).
     """
@@ -327,8 +253,8 @@ class TrimPoint:
     def state(self) -> np.ndarray:
         """The 12 states of :data:`flightdyn.rigidbody.STATES` at this trim (single speed only).
 
-        Stability axes: :math:`u = V`, :math:`v = w = 0`, :math:`\\theta = \\gamma_1`, wings level,
-        heading north, at the origin and the data's altitude.
+        Stability axes: :math:`u = V`, :math:`v = w = 0`, :math:`\\theta = \\gamma_1`, wings level, heading north, at
+        the origin and the data's altitude.
         """
         ac = self._single("state")
         x = np.zeros(12)
@@ -339,126 +265,37 @@ class TrimPoint:
     def data_at_trim(self):
         """The data with this trim's steady values, an :class:`~flightdyn.aircraft.Aircraft` (single speed only).
 
-        ``alpha``, ``CL1``, ``CD1``, ``CTx1``, ``Cm1`` of the trim; at another speed also ``V``, ``qbar``,
-        ``mach`` and the speed derivatives referred to it.
+        ``alpha``, ``CL1``, ``CD1``, ``CTx1``, ``Cm1`` of the trim; at another speed also ``V``, ``qbar``, ``mach``
+        and the speed derivatives referred to it.
         """
         ac = self._single("data_at_trim")
-        return _consistent(ac, *map(float, (self.alpha, self.speed, self.CL, self.CD, self.CTx, self.Cm)))
+        alpha1, speed, CL, CD, CTx, Cm = map(float, (self.alpha, self.speed, self.CL, self.CD, self.CTx, self.Cm))
+        ratio = speed / ac.V
+        changes = dict(alpha=alpha1, CL1=CL, CD1=CD, CTx1=CTx, Cm1=Cm)
+        if ratio != 1.0:  # the data's speed derivatives are d(C)/d(u/U1): refer them to the new speed
+            derivatives = {k: getattr(ac, k) * ratio for k in ("CDu", "CLu", "Cmu", "CTxu", "CmTu")}
+            changes.update(V=speed, mach=ac.mach * ratio, qbar=ac.qbar * ratio**2, **derivatives)
+        return ac.replace(**changes)
 
     def as_dict(self) -> dict:
         """The JSON form of ``flightdyn trim --json`` (single speed): SI units, angles in radians."""
-        return {
-            "aircraft": self.aircraft,
-            "speed": float(self.speed),
-            "surface": self.surface,
-            "alpha": float(self.alpha),
-            self.surface: float(self.deflection),
-            "CL": float(self.CL),
-            "CTx": float(self.CTx),
-            "thrust": float(self.thrust),
-            "units": {"speed": "m/s", "alpha": "rad", self.surface: "rad", "CL": "-", "CTx": "-", "thrust": "N"},
-        }
-
-
-# The speed derivatives of the data are referred to the data's speed U1: d(C)/d(u/U1).
-_SPEED_DERIVATIVES = ("CDu", "CLu", "Cmu", "CTxu", "CmTu")
-
-
-def _consistent(ac, alpha1: float, speed: float, CL: float, CD: float, CTx: float, Cm: float):
-    """``ac`` with the steady values of a trim at ``speed`` (speed derivatives re-referred to it)."""
-    ratio = speed / ac.V
-    changes = dict(alpha=alpha1, CL1=CL, CD1=CD, CTx1=CTx, Cm1=Cm)
-    if ratio != 1.0:
-        changes.update(
-            V=speed,
-            mach=ac.mach * ratio,
-            qbar=ac.qbar * ratio**2,
-            **{k: getattr(ac, k) * ratio for k in _SPEED_DERIVATIVES},
-        )
-    return ac.replace(**changes)
-
-
-def _speeds(ac: AircraftData, speed):
-    V = np.asarray(ac.V if speed is None else speed, dtype=float)
-    if not np.all(np.isfinite(V)) or np.any(V <= 0):
-        bad = V[~(np.isfinite(V) & (V > 0))].ravel()[0] if V.ndim else V
-        raise ValueError(f"speed must be a positive number of m/s, not {float(bad):g}")
-    return V
-
-
-#: The first reasons of :func:`_limit_reasons` are the data-independent ones (a singular system, SANITY).
-_N_SANITY = 5
-
-
-def _limit_reasons(ac, key, alpha, deflection, CL, CD, det) -> list[tuple[np.ndarray, str]]:
-    low, high = _travel(ac, key)
-    a_max, d_max = math.radians(SANITY["alpha_deg"]), math.radians(SANITY["deflection_deg"])
-    moment = f"Cm{key}"
-    singular = np.broadcast_to(~(np.abs(det) > 0), np.shape(alpha))
-    sane = ~singular
-    if key == "ih" and ac.CLih == 0.0 and ac.Cmih == 0.0:
-        why = "the data give no stabiliser (CLih = Cmih = 0): trim with the elevator (surface 'de')"
-    else:
-        why = (
-            f"{_NAMES[key]} cannot trim: CLalpha {moment} - CL{key} Cmalpha = 0 (the surface changes no "
-            f"pitching moment independently of the lift; {moment} = {getattr(ac, moment):g})"
-        )
-    return [
-        (singular, why),
-        (
-            sane & ~(np.abs(alpha) <= a_max),
-            "alpha would be {a:.1f} deg, beyond "
-            + f"{SANITY['alpha_deg']:g} deg, where no airplane's lift is linear (steady flight impossible)",
-        ),
-        (
-            sane & ~(np.abs(deflection) <= d_max),
-            f"{key} would be " + "{d:.1f} deg, beyond " + f"{SANITY['deflection_deg']:g} deg, more than any "
-            "trimming surface moves",
-        ),
-        (
-            sane & ~(np.asarray(CL) <= SANITY["CL"]),
-            "the lift coefficient would be {cl:.2f}, above " + f"{SANITY['CL']:g}, more than any wing trims at "
-            "(the speed is too low for the weight)",
-        ),
-        (
-            sane & ~(np.asarray(CD) > 0),
-            "the drag coefficient would be {cd:.4f}: no airplane has negative drag, so the linear drag polar "
-            "of the data does not hold this far from their flight condition",
-        ),
-        (
-            alpha > ac.alpha_max,
-            "alpha would be {a:.2f} deg, above alpha_max = " + f"{_deg(ac.alpha_max):g} deg",
-        ),
-        (
-            deflection < low,
-            f"{key} would be " + "{d:.2f} deg, beyond " + f"{key}_min = {_deg(low):g} deg",
-        ),
-        (
-            deflection > high,
-            f"{key} would be " + "{d:.2f} deg, beyond " + f"{key}_max = {_deg(high):g} deg",
-        ),
-    ]
+        s = self.surface
+        out = {"aircraft": self.aircraft, "speed": float(self.speed), "surface": s, "alpha": float(self.alpha)}
+        out.update({s: float(self.deflection), "CL": float(self.CL), "CTx": float(self.CTx)})
+        units = {"speed": "m/s", "alpha": "rad", s: "rad", "CL": "-", "CTx": "-", "thrust": "N"}
+        return out | {"thrust": float(self.thrust), "units": units}
 
 
 def trim(
-    ac: AircraftData,
-    speed=None,
-    surface: str | None = None,
-    *,
-    speed_derivatives: bool = True,
-    check: bool = True,
+    ac: AircraftData, speed=None, surface: str | None = None, *, speed_derivatives: bool = True, check: bool = True
 ) -> TrimPoint:
     """Steady straight flight at a speed, at the data's altitude and weight, in closed form.
 
     With :math:`\\hat u = (V - U_1)/U_1` and :math:`\\bar q = \\tfrac12\\rho V^2`, solves
-
-    .. math::
-        C_{L_\\alpha}\\alpha + C_{L_\\delta}\\delta &= \\frac{W\\cos\\gamma_1}{\\bar q S} - C_{L_0} - C_{L_u}\\hat u\\\\
-        C_{m_\\alpha}\\alpha + C_{m_\\delta}\\delta &= -C_{m_0} - C_{m_{T_1}} - (C_{m_u} + C_{m_{T_u}})\\hat u
-
-    then :math:`C_D = C_{D_0} + C_{D_\\alpha}\\alpha + C_{D_\\delta}\\delta + C_{D_u}\\hat u`,
+    :math:`C_{L_\\alpha}\\alpha + C_{L_\\delta}\\delta = W\\cos\\gamma_1/\\bar q S - C_{L_0} - C_{L_u}\\hat u` and
+    :math:`C_{m_\\alpha}\\alpha + C_{m_\\delta}\\delta = -C_{m_0} - C_{m_{T_1}} - (C_{m_u} + C_{m_{T_u}})\\hat u`, then
+    :math:`C_D = C_{D_0} + C_{D_\\alpha}\\alpha + C_{D_\\delta}\\delta + C_{D_u}\\hat u`,
     :math:`C_{T_x} = C_D + W\\sin\\gamma_1/\\bar q S`, :math:`T = C_{T_x}\\bar q S`.
-    :class:`flightdyn.nonlinear.NonlinearModel` finds the same trim by root-finding.
 
     Parameters
     ----------
@@ -466,8 +303,7 @@ def trim(
     speed : float or array_like, optional
         True airspeed, m/s; the data's ``V`` by default.
     surface : {"ih", "de"}, optional
-        Trim with the stabiliser (elevator at zero) or the elevator (stabiliser at zero);
-        default :func:`default_surface`.
+        Trim with the stabiliser (elevator at zero) or elevator (stabiliser at zero); default :func:`default_surface`.
     speed_derivatives : bool
         Keep :math:`C_{L_u}, C_{D_u}, C_{m_u}, C_{m_{T_u}}` (default); ``False`` sets them to zero.
     check : bool
@@ -480,16 +316,15 @@ def trim(
     Raises
     ------
     TrimError
-        With ``check``, if a speed exceeds the data's limits or :data:`SANITY`, needs a drag
-        coefficient of 0 or less, or the surface cannot trim.
+        With ``check``, if a speed exceeds the data's limits or :data:`SANITY`, needs a drag coefficient of 0 or less,
+        or the surface cannot trim.
     ValueError
         For a speed that is not a positive number, or an unknown surface.
 
     Warns
     -----
     TrimWarning
-        For a single speed whose Mach number differs from the data's by more
-        than :data:`MACH_VALIDITY`.
+        For a single speed whose Mach number differs from the data's by more than :data:`MACH_VALIDITY`.
 
     Examples
     --------
@@ -499,7 +334,10 @@ def trim(
     (2.67, -0.99)
     """
     s = _surface(surface, ac)
-    V = _speeds(ac, speed)
+    V = np.asarray(ac.V if speed is None else speed, dtype=float)
+    if not np.all(np.isfinite(V)) or np.any(V <= 0):
+        bad = V[~(np.isfinite(V) & (V > 0))].ravel()[0] if V.ndim else V
+        raise ValueError(f"speed must be a positive number of m/s, not {float(bad):g}")
     k = 1.0 if speed_derivatives else 0.0
     uhat = (V - ac.V) / ac.V
     q = 0.5 * _density(ac) * V**2
@@ -514,53 +352,65 @@ def trim(
     CD = ac.CD0 + ac.CDalpha * alpha + CDd * delta + k * ac.CDu * uhat
     CT = CD + ac.m * ac.g * np.sin(ac.gamma) / (q * ac.S)
     Cm = -ac.CmT1 - k * ac.CmTu * uhat + 0.0 * alpha  # the aerodynamic moment balances the thrust's
-    reasons = _limit_reasons(ac, s, alpha, delta, CW, CD, det)
-    bad = np.any([mask for mask, _ in reasons], axis=0)
+    low, high = getattr(ac, f"{s}_min"), getattr(ac, f"{s}_max")
+    singular = np.broadcast_to(~(np.abs(det) > 0), np.shape(alpha))
+    sane = ~singular
+    moment = f"Cm{s}"
+    why = (
+        "the data give no stabiliser (CLih = Cmih = 0): trim with the elevator (surface 'de')"
+        if s == "ih" and ac.CLih == 0.0 and ac.Cmih == 0.0
+        else f"{_NAMES[s]} cannot trim: CLalpha {moment} - CL{s} Cmalpha = 0 (the surface changes no pitching moment "
+        f"independently of the lift; {moment} = {getattr(ac, moment):g})"
+    )
+    alpha_max, s_min, s_max = (math.degrees(float(x)) for x in (ac.alpha_max, low, high))
+    masks = [  # the first five are the data-independent reasons (a singular system, SANITY)
+        singular,
+        sane & ~(np.abs(alpha) <= math.radians(SANITY["alpha_deg"])),
+        sane & ~(np.abs(delta) <= math.radians(SANITY["deflection_deg"])),
+        sane & ~(np.asarray(CW) <= SANITY["CL"]),
+        sane & ~(np.asarray(CD) > 0),
+        alpha > ac.alpha_max,
+        delta < low,
+        delta > high,
+    ]
+    bad = np.any(masks, axis=0)
     violations: tuple = ()
     if np.any(bad):
-        i = np.unravel_index(int(np.argmax(bad)), np.shape(bad)) if np.ndim(bad) else ()
-        cl, cd = np.broadcast_to(CW, np.shape(bad)), np.broadcast_to(CD, np.shape(bad))
-        hit = [np.broadcast_to(np.asarray(mask), np.shape(bad))[i] for mask, _ in reasons]
-        if any(hit[:_N_SANITY]):  # a sanity reason hides the data's own limits
-            hit = hit[:_N_SANITY] + [False] * (len(hit) - _N_SANITY)
-        violations = tuple(
-            text.format(a=_deg(alpha[i]), d=_deg(delta[i]), cl=float(cl[i]), cd=float(cd[i]))
-            for (_, text), h in zip(reasons, hit)
-            if h
-        )
+        shape = np.shape(bad)
+        i = np.unravel_index(int(np.argmax(bad)), shape) if np.ndim(bad) else ()
+        hit = [np.broadcast_to(np.asarray(mask), shape)[i] for mask in masks]
+        if any(hit[:5]):  # a sanity reason hides the data's own limits
+            hit[5:] = [False] * 3
+        a, d = math.degrees(float(alpha[i])), math.degrees(float(delta[i]))
+        cl, cd = float(np.broadcast_to(CW, shape)[i]), float(np.broadcast_to(CD, shape)[i])
+        texts = [
+            why,
+            f"alpha would be {a:.1f} deg, beyond {SANITY['alpha_deg']:g} deg, where no airplane's lift is linear "
+            "(steady flight impossible)",
+            f"{s} would be {d:.1f} deg, beyond {SANITY['deflection_deg']:g} deg, more than any trimming surface moves",
+            f"the lift coefficient would be {cl:.2f}, above {SANITY['CL']:g}, more than any wing trims at (the speed "
+            "is too low for the weight)",
+            f"the drag coefficient would be {cd:.4f}: no airplane has negative drag, so the linear drag polar of the "
+            "data does not hold this far from their flight condition",
+            f"alpha would be {a:.2f} deg, above alpha_max = {alpha_max:g} deg",
+            f"{s} would be {d:.2f} deg, beyond {s}_min = {s_min:g} deg",
+            f"{s} would be {d:.2f} deg, beyond {s}_max = {s_max:g} deg",
+        ]
+        violations = tuple(text for text, h in zip(texts, hit) if h)
         if check:
-            raise TrimError(
-                f"{ac.name} cannot be trimmed with {_NAMES[s]} at {float(V[i]):.1f} m/s: " + "; ".join(violations)
-            )
+            where = f"{ac.name} cannot be trimmed with {_NAMES[s]} at {float(V[i]):.1f} m/s: "
+            raise TrimError(where + "; ".join(violations))
     mach = ac.mach * V / ac.V
-    far = np.abs(mach - ac.mach) > MACH_VALIDITY
-    if np.ndim(V) == 0 and far:  # single speeds only
+    if np.ndim(V) == 0 and np.abs(mach - ac.mach) > MACH_VALIDITY:  # single speeds only
         worst = float(mach)
-        warnings.warn(
-            f"{ac.name}: trim at Mach {worst:.2f}, far from the data's Mach {ac.mach:.3g} (more than "
-            f"{MACH_VALIDITY:g} away): the derivatives hold near one Mach number, so this trim is an "
-            "extrapolation" + ("; beyond Mach 1 it is meaningless" if worst >= 1 > ac.mach else ""),
-            TrimWarning,
-            stacklevel=2,
+        far = (
+            f"{ac.name}: trim at Mach {worst:.2f}, far from the data's Mach {ac.mach:.3g} (more than {MACH_VALIDITY:g} "
+            "away): the derivatives hold near one Mach number, so this trim is an extrapolation"
         )
-
-    return TrimPoint(
-        aircraft=getattr(ac, "name", ""),
-        surface=s,
-        speed=_out(V),
-        alpha=_out(alpha),
-        deflection=_out(delta),
-        CL=_out(CW),
-        CD=_out(CD),
-        CTx=_out(CT),
-        thrust=_out(CT * q * ac.S),
-        qbar=_out(q),
-        mach=_out(mach),
-        feasible=_mask(~bad),
-        violations=violations,
-        Cm=_out(Cm),
-        data=ac,
-    )
+        far += "; beyond Mach 1 it is meaningless" if worst >= 1 > ac.mach else ""
+        warnings.warn(far, TrimWarning, stacklevel=2)
+    data = (V, alpha, delta, CW, CD, CT, CT * q * ac.S, q, mach)
+    return TrimPoint(getattr(ac, "name", ""), s, *map(_out, data), _out(~bad, bool), violations, _out(Cm), data=ac)
 
 
 def speed_stability(
@@ -568,22 +418,20 @@ def speed_stability(
 ) -> dict:
     """The slopes with speed of :func:`trim`'s curves, at constant altitude and weight.
 
-    Arguments as :func:`trim`, but ``surface`` comes before ``speed``.  A positive ``"deflection"``
-    slope (trailing edge down to fly faster) is speed stability.
+    Arguments as :func:`trim`, but ``surface`` comes before ``speed``.  A positive ``"deflection"`` slope (trailing
+    edge down to fly faster) is speed stability.
 
     Returns
     -------
     dict
-        ``"alpha"`` (rad per m/s), ``"deflection"`` (rad per m/s),
-        ``"CTx"`` (per m/s) and ``"thrust"`` (N per m/s) at ``speed``.
+        ``"alpha"`` and ``"deflection"`` (rad per m/s), ``"CTx"`` (per m/s) and ``"thrust"`` (N per m/s) at ``speed``.
     """
     s = _surface(surface, ac)
     t = trim(ac, speed, s, speed_derivatives=speed_derivatives, check=False)
     k = 1.0 if speed_derivatives else 0.0
     V = np.asarray(t.speed)
     CLd, Cmd, CDd = _control(ac, s)
-    r1 = -2.0 * t.CL / V - k * ac.CLu / ac.V
-    r2 = -k * (ac.Cmu + ac.CmTu) / ac.V
+    r1, r2 = -2.0 * t.CL / V - k * ac.CLu / ac.V, -k * (ac.Cmu + ac.CmTu) / ac.V
     da, dd = _solve(ac.CLalpha, CLd, ac.Cmalpha, Cmd, r1, r2)
     dCD = ac.CDalpha * da + CDd * dd + k * ac.CDu / ac.V
     climb = ac.m * ac.g * np.sin(ac.gamma) / (t.qbar * ac.S)
@@ -592,9 +440,6 @@ def speed_stability(
     return {"alpha": da, "deflection": dd, "CTx": dCT, "thrust": dT}
 
 
-# --------------------------------------------------------------------------
-# Lateral trim: steady sideslip and the coordinated turn
-# --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Sideslip:
     """Steady straight flight with sideslip (arrays like ``beta``).
@@ -602,8 +447,7 @@ class Sideslip:
     Attributes
     ----------
     beta, da, dr, phi : float or numpy.ndarray
-        Sideslip (positive: wind from the right), aileron, rudder and bank (positive right wing
-        down), rad.
+        Sideslip (positive: wind from the right), aileron, rudder and bank (positive right wing down), rad.
     feasible : bool or numpy.ndarray
         Aileron and rudder within ``da_max`` and ``dr_max``, and a bank that balances the side force
         (:math:`|\\sin\\phi| < 1`).
@@ -619,8 +463,8 @@ class Sideslip:
 def sideslip_per_beta(ac: AircraftData) -> dict:
     """Aileron, rudder and bank per radian of steady straight sideslip (small angles).
 
-    From zero rolling and yawing moment (:math:`C_{n_\\beta} + C_{n_{T_\\beta}}`) and the side force
-    balancing :math:`W\\phi\\cos\\theta_1`.
+    From zero rolling and yawing moment (:math:`C_{n_\\beta} + C_{n_{T_\\beta}}`) and the side force balancing
+    :math:`W\\phi\\cos\\theta_1`.
 
     Returns
     -------
@@ -649,15 +493,14 @@ def steady_sideslip(ac: AircraftData, beta) -> Sideslip:
     sin_phi = -side / (ac.m * ac.g / (ac.qbar * ac.S) * np.cos(ac.theta1))
     phi = np.arcsin(np.clip(sin_phi, -1.0, 1.0))
     ok = (np.abs(da) <= ac.da_max) & (np.abs(dr) <= ac.dr_max) & (np.abs(sin_phi) < 1.0)
-
-    return Sideslip(_out(b), _out(da), _out(dr), _out(phi), _mask(ok))
+    return Sideslip(_out(b), _out(da), _out(dr), _out(phi), _out(ok, bool))
 
 
 def crosswind(ac: AircraftData, wind) -> Sideslip:
     """The wing-low sideslip that holds nose and track along the runway in a crosswind.
 
-    ``wind`` is the crosswind, m/s (array_like), positive from the right; the result is
-    :func:`steady_sideslip` at :math:`\\beta = \\arcsin(V_w/U_1)`.
+    ``wind`` is the crosswind, m/s (array_like), positive from the right; the result is :func:`steady_sideslip` at
+    :math:`\\beta = \\arcsin(V_w/U_1)`.
 
     Raises
     ------
@@ -676,12 +519,10 @@ def max_crosswind(ac: AircraftData) -> dict:
     Returns
     -------
     dict
-        ``"wind"`` (m/s), ``"beta"`` (rad) and ``"limit"``: ``"aileron"`` or
-        ``"rudder"``, the control that runs out first.
+        ``"wind"`` (m/s), ``"beta"`` (rad), ``"limit"``: ``"aileron"`` or ``"rudder"``, the control that runs out first.
     """
     g = sideslip_per_beta(ac)
-    by_da = ac.da_max / abs(g["da"]) if g["da"] != 0 else math.inf
-    by_dr = ac.dr_max / abs(g["dr"]) if g["dr"] != 0 else math.inf
+    by_da, by_dr = (getattr(ac, f"{c}_max") / abs(g[c]) if g[c] != 0 else math.inf for c in ("da", "dr"))
     beta = min(by_da, by_dr, math.pi / 2)
     return {"wind": ac.V * math.sin(beta), "beta": beta, "limit": "aileron" if by_da <= by_dr else "rudder"}
 
@@ -692,26 +533,21 @@ class Turn:
 
     Attributes
     ----------
-    rate : float or numpy.ndarray
-        Turn rate :math:`\\dot\\psi`, rad/s (positive: to the right).
-    phi : float or numpy.ndarray
-        Bank angle, rad.
+    rate, phi : float or numpy.ndarray
+        Turn rate :math:`\\dot\\psi`, rad/s (positive: to the right), and bank angle, rad.
     load_factor : float or numpy.ndarray
         :math:`n = 1/\\cos\\phi`, g.
     p, q, r : float or numpy.ndarray
         Body rates in the stability axes, rad/s.
-    beta : float or numpy.ndarray
-        The sideslip left in the turn (small), rad.
-    da, dr : float or numpy.ndarray
-        Aileron and rudder, rad.
+    beta, da, dr : float or numpy.ndarray
+        The sideslip left in the turn (small), aileron and rudder, rad.
     alpha, deflection : float or numpy.ndarray
-        Increments of angle of attack and of the pitch surface from straight flight at the same
-        speed, rad.
+        Increments of angle of attack and of the pitch surface from straight flight at the same speed, rad.
     surface : str
         The pitch surface that moves in the turn.
     feasible : bool or numpy.ndarray
-        Aileron, rudder and pitch surface within the data's limits, and the angle of attack below
-        ``alpha_max``, counting the straight-flight :func:`trim` with :func:`default_surface`.
+        Aileron, rudder and pitch surface within the data's limits, and the angle of attack below ``alpha_max``,
+        counting the straight-flight :func:`trim` with :func:`default_surface`.
     """
 
     rate: float | np.ndarray
@@ -732,11 +568,7 @@ class Turn:
 def _lateral_matrix(ac: AircraftData) -> np.ndarray:
     """Rows (side force, rolling, yawing moment), columns (beta, da, dr) of the steady lateral balance."""
     return np.array(
-        [
-            [ac.Cybeta, ac.Cyda, ac.Cydr],
-            [ac.Clbeta, ac.Clda, ac.Cldr],
-            [ac.Cnbeta + ac.CnTbeta, ac.Cnda, ac.Cndr],
-        ]
+        [[ac.Cybeta, ac.Cyda, ac.Cydr], [ac.Clbeta, ac.Clda, ac.Cldr], [ac.Cnbeta + ac.CnTbeta, ac.Cnda, ac.Cndr]]
     )
 
 
@@ -745,9 +577,9 @@ def coordinated_turn(ac: AircraftData, rate, surface: str = "de") -> Turn:
 
     Bank :math:`\\tan\\phi = \\dot\\psi U_1/g`, :math:`n = 1/\\cos\\phi`; stability-axis rates
     :math:`p = -\\dot\\psi\\sin\\theta_1`, :math:`q = \\dot\\psi\\sin\\phi\\cos\\theta_1`,
-    :math:`r = \\dot\\psi\\cos\\phi\\cos\\theta_1`.  Sideslip, aileron and rudder solve the linear
-    side-force, rolling and yawing balances with the gyroscopic moments; the pitch increments are
-    :func:`pull_up`'s balance with the turn's :math:`n`, :math:`q` and gyroscopic pitching moment.
+    :math:`r = \\dot\\psi\\cos\\phi\\cos\\theta_1`.  Sideslip, aileron and rudder solve the linear side-force, rolling
+    and yawing balances with the gyroscopic moments; the pitch increments are :func:`pull_up`'s balance with the
+    turn's :math:`n`, :math:`q` and gyroscopic pitching moment.
 
     Parameters
     ----------
@@ -765,8 +597,8 @@ def coordinated_turn(ac: AircraftData, rate, surface: str = "de") -> Turn:
 
     s = _surface(surface)
     w = np.asarray(rate, dtype=float)
-    V, g, th = ac.V, ac.g, ac.theta1
-    phi = np.arctan(w * V / g)
+    V, th = ac.V, ac.theta1
+    phi = np.arctan(w * V / ac.g)
     n = 1.0 / np.cos(phi)
     p = -w * np.sin(th) * np.ones_like(phi)
     q = w * np.sin(phi) * np.cos(th)
@@ -775,14 +607,10 @@ def coordinated_turn(ac: AircraftData, rate, surface: str = "de") -> Turn:
     Ixx, Iyy, Izz, Ixz = (inertia[k] for k in ("Ixx", "Iyy", "Izz", "Ixz"))
     qSb = ac.qbar * ac.S * ac.b
     ph, rh = p * ac.b / (2 * V), r * ac.b / (2 * V)
-    rhs = np.stack(
-        [
-            -ac.Cyp * ph - ac.Cyr * rh,
-            -ac.Clp * ph - ac.Clr * rh + ((Izz - Iyy) * q * r - Ixz * p * q) / qSb,
-            -ac.Cnp * ph - ac.Cnr * rh + ((Iyy - Ixx) * p * q + Ixz * q * r) / qSb,
-        ],
-        -1,
-    )
+    side = -ac.Cyp * ph - ac.Cyr * rh
+    roll = -ac.Clp * ph - ac.Clr * rh + ((Izz - Iyy) * q * r - Ixz * p * q) / qSb
+    yaw = -ac.Cnp * ph - ac.Cnr * rh + ((Iyy - Ixx) * p * q + Ixz * q * r) / qSb
+    rhs = np.stack([side, roll, yaw], -1)
     beta, da, dr = np.moveaxis(np.linalg.solve(_lateral_matrix(ac), rhs[..., None])[..., 0], -1, 0)
     qhat = q * ac.cbar / (2 * V)
     r1 = (n - 1.0) * _weight_coefficient(ac) - ac.CLq * qhat
@@ -791,54 +619,26 @@ def coordinated_turn(ac: AircraftData, rate, surface: str = "de") -> Turn:
     # straight flight trims with the default surface; ``s`` adds the turn's increment
     holds = default_surface(ac)
     straight = trim(ac, surface=holds, check=False)
-    low, high = _travel(ac, s)
+    low, high = getattr(ac, f"{s}_min"), getattr(ac, f"{s}_max")
     base = straight.deflection if s == holds else 0.0
-    ok = (
-        (np.abs(da) <= ac.da_max)
-        & (np.abs(dr) <= ac.dr_max)
-        & (base + ddelta >= low)
-        & (base + ddelta <= high)
-        & (straight.alpha + dalpha <= ac.alpha_max)
-    )
-
-    return Turn(
-        rate=_out(w),
-        phi=_out(phi),
-        load_factor=_out(n),
-        p=_out(p),
-        q=_out(q),
-        r=_out(r),
-        beta=_out(beta),
-        da=_out(da),
-        dr=_out(dr),
-        alpha=_out(dalpha),
-        deflection=_out(ddelta),
-        surface=s,
-        feasible=_mask(ok),
-    )
+    ok = (np.abs(da) <= ac.da_max) & (np.abs(dr) <= ac.dr_max) & (base + ddelta >= low) & (base + ddelta <= high)
+    ok = ok & (straight.alpha + dalpha <= ac.alpha_max)
+    return Turn(*map(_out, (w, phi, n, p, q, r, beta, da, dr, dalpha, ddelta)), s, _out(ok, bool))
 
 
-# --------------------------------------------------------------------------
-# The centre of gravity moved, the weight changed
-# --------------------------------------------------------------------------
 def cg_transfer(ac: AircraftData, cg) -> dict:
     """The derivatives about a moved centre of gravity (array_like ``cg``, fraction of :math:`\\bar c`).
 
     Returns the changed data keys, broadcast with ``cg``, for ``ac.replace(**...)`` or
-    ``flightdyn.sweep.sweep(ac, **...)``: ``cg``, ``Cm0``, ``Cm1``, ``Cmu``, ``Cmalpha``, ``Cmalphadot``,
-    ``Cmq``, ``CLq``, ``Cmde``, ``Cmih``, ``Cnbeta``, ``Cnp``, ``Cnr``, ``Cyr``, ``Clr``, ``Cnda``,
-    ``Cndr``.  The airplane is not re-trimmed (``Cm1`` is the moment about the new point at the old
-    settings; :func:`loading` re-trims).
+    ``flightdyn.sweep.sweep(ac, **...)``: ``cg``, ``Cm0``, ``Cm1``, ``Cmu``, ``Cmalpha``, ``Cmalphadot``, ``Cmq``,
+    ``CLq``, ``Cmde``, ``Cmih``, ``Cnbeta``, ``Cnp``, ``Cnr``, ``Cyr``, ``Clr``, ``Cnda``, ``Cndr``.  The airplane is
+    not re-trimmed (``Cm1`` is the moment about the new point at the old settings; :func:`loading` re-trims).
 
-    Notes
-    -----
-    With :math:`\\Delta x` = ``cg - ac.cg`` along the stability x axis and :math:`k = \\Delta x\\,\\bar c/b`:
-    moments move as :math:`C_m' = C_m + \\Delta x\\,C_N`, :math:`C_n' = C_n + k\\,C_y`, and angles as
-    :math:`\\alpha = \\alpha' - 2\\Delta x\\,\\hat q`, :math:`\\beta = \\beta' + 2k\\,\\hat r`; e.g.
-    :math:`C_{m_\\alpha}' = C_{m_\\alpha} + \\Delta x\\,C_{N_\\alpha}`,
-    :math:`C_{m_q}' = C_{m_q} - 2\\Delta x\\,C_{m_\\alpha} + \\Delta x\\,C_{L_q} - 2\\Delta x^2 C_{N_\\alpha}`.
-    The :math:`\\dot q`, :math:`\\dot r` terms and a drag due to pitch rate are neglected; inertias,
-    thrust derivatives and the force derivatives not listed are unchanged.
+    With :math:`\\Delta x` = ``cg - ac.cg`` along the stability x axis and :math:`k = \\Delta x\\,\\bar c/b`: moments
+    move as :math:`C_m' = C_m + \\Delta x\\,C_N`, :math:`C_n' = C_n + k\\,C_y`, and angles as
+    :math:`\\alpha = \\alpha' - 2\\Delta x\\,\\hat q`, :math:`\\beta = \\beta' + 2k\\,\\hat r`.  The :math:`\\dot q`,
+    :math:`\\dot r` terms and a drag due to pitch rate are neglected; inertias, thrust derivatives and the force
+    derivatives not listed are unchanged.
     """
     x = np.asarray(cg, dtype=float)
     dx = x - ac.cg
@@ -868,23 +668,18 @@ def cg_transfer(ac: AircraftData, cg) -> dict:
 def loading(ac: AircraftData, cg=None, m=None, surface: str | None = None) -> dict:
     """The data at another centre of gravity and weight, re-trimmed at the data's speed and altitude.
 
-    For ``ac.replace(**loading(...))`` (scalars) or ``flightdyn.sweep.sweep(ac, **loading(...))``
-    (arrays; ``cg`` and ``m`` broadcast together).
-
-    :func:`cg_transfer` to ``cg``; mass ``m`` with the inertias scaled by it (radii of gyration kept);
-    then the increments of :math:`\\alpha_1` and the ``surface`` (default :func:`default_surface`)
-    that carry the extra weight and bring the moment about the new point to zero; ``CD1`` from them,
-    ``CTx1`` equal to the new drag plus the data's climb term scaled with the weight, ``CTxu`` scaled
-    with ``CTx1``, ``Cm1 = 0``.  At the data's own ``cg`` and ``m`` data with ``Cm1 = 0`` come back
-    unchanged.
+    For ``ac.replace(**loading(...))`` (scalars) or ``flightdyn.sweep.sweep(ac, **loading(...))`` (arrays; ``cg`` and
+    ``m`` broadcast together).  :func:`cg_transfer` to ``cg``; mass ``m`` with the inertias scaled by it (radii of
+    gyration kept); then the increments of :math:`\\alpha_1` and the ``surface`` (default :func:`default_surface`) that
+    carry the extra weight and bring the moment about the new point to zero; ``CD1`` from them, ``CTx1`` equal to the
+    new drag plus the data's climb term scaled with the weight, ``CTxu`` scaled with ``CTx1``, ``Cm1 = 0``.  At the
+    data's own ``cg`` and ``m`` data with ``Cm1 = 0`` come back unchanged.
 
     Parameters
     ----------
     ac : Aircraft
-    cg : float or array_like, optional
-        Centre of gravity, fraction of :math:`\\bar c`; the data's by default.
-    m : float or array_like, optional
-        Mass, kg; the data's by default.
+    cg, m : float or array_like, optional
+        Centre of gravity, fraction of :math:`\\bar c`, and mass, kg; the data's by default.
     surface : {"ih", "de"}, optional
         The trimming surface.
 
@@ -905,30 +700,17 @@ def loading(ac: AircraftData, cg=None, m=None, surface: str | None = None) -> di
         raise ValueError("m must be a positive mass, kg")
     ratio = mass / ac.m
     shape = np.broadcast_shapes(np.shape(changes["cg"]), np.shape(mass))
-    dx = changes["cg"] - ac.cg
     CLd, _, CDd = _control(ac, s)
     dCL = _weight_coefficient(ac) * (ratio - 1.0)  # the extra weight's lift
-    dalpha, ddelta = _solve(ac.CLalpha, CLd, changes["Cmalpha"], changes[f"Cm{s}"], dCL, -(ac.Cm1 + dx * ac.CL1))
+    dalpha, ddelta = _solve(ac.CLalpha, CLd, changes["Cmalpha"], changes[f"Cm{s}"], dCL, -changes["Cm1"])
     CD1 = ac.CD1 + ac.CDalpha * dalpha + CDd * ddelta
     CTx1 = CD1 + (ac.CTx1 - ac.CD1) * ratio
-    new = {
-        **changes,
-        "m": mass,
-        **{k: getattr(ac, k) * ratio for k in ("Ixx", "Iyy", "Izz", "Ixz")},
-        "alpha": ac.alpha + dalpha,
-        "CL1": ac.CL1 + dCL,
-        "CD1": CD1,
-        "CTx1": CTx1,
-        "CTxu": ac.CTxu * CTx1 / ac.CTx1,
-    }
-    out = {k: np.broadcast_to(v, shape) for k, v in new.items()}
-    out["Cm1"] = np.zeros(shape)
-    return out
+    inertias = {k: getattr(ac, k) * ratio for k in ("Ixx", "Iyy", "Izz", "Ixz")}
+    trimmed = {"alpha": ac.alpha + dalpha, "CL1": ac.CL1 + dCL, "CD1": CD1, "CTx1": CTx1}
+    new = {**changes, "m": mass, **inertias, **trimmed, "CTxu": ac.CTxu * CTx1 / ac.CTx1}
+    return {k: np.broadcast_to(v, shape) for k, v in new.items()} | {"Cm1": np.zeros(shape)}
 
 
-# --------------------------------------------------------------------------
-# One engine out
-# --------------------------------------------------------------------------
 #: The most bank towards the live engines the minimum control speed may use, rad (14 CFR 25.149(b)).
 VMCA_BANK_MAX = math.radians(5.0)
 
@@ -949,13 +731,10 @@ class EngineOut:
         True airspeed, m/s, at the data's altitude.
     phi, beta, da, dr : float
         Bank (positive right wing down), sideslip, aileron and rudder, rad.
-    thrust_live : float
-        The thrust of the live engines together, N.
-    arm : float
-        The failed engine's distance from the plane of symmetry, m.
+    thrust_live, arm : float
+        The thrust of the live engines together, N, and the failed engine's distance from the plane of symmetry, m.
     yawing_moment : float
-        Yawing moment of the live engines' thrust and the failed engine's windmilling drag, N m
-        (positive nose right).
+        Yawing moment of the live engines' thrust and the failed engine's windmilling drag, N m (positive nose right).
     feasible : bool
         Aileron and rudder within ``da_max`` and ``dr_max``.
     reason : str
@@ -976,23 +755,12 @@ class EngineOut:
 
     def as_dict(self) -> dict:
         """The JSON of ``flightdyn trim --engine-out``: SI, rad."""
-        return {
-            "engine": self.engine,
-            "speed": self.speed,
-            "beta": self.beta,
-            "phi": self.phi,
-            "da": self.da,
-            "dr": self.dr,
-            "thrust_live": self.thrust_live,
-            "arm": self.arm,
-            "yawing_moment": self.yawing_moment,
-            "feasible": self.feasible,
-            "reason": self.reason,
-        }
+        keys = "engine speed beta phi da dr thrust_live arm yawing_moment feasible reason".split()
+        return {k: getattr(self, k) for k in keys}
 
 
 def _propulsion(ac: AircraftData) -> dict:
-    prop = getattr(ac, "propulsion", None) or {}
+    prop = getattr(ac, "propulsion", None)
     if not prop:
         raise PropulsionError(
             f"{getattr(ac, 'path', '<data>')}: no [propulsion] section: an engine failure needs engine_y (the "
@@ -1022,19 +790,32 @@ def asymmetric_yawing_moment(
 ) -> float:
     """Yawing moment of the thrust with ``engine`` failed, N m (positive nose right).
 
-    :math:`N = -\\sum_i y_i F_i`, with :math:`F_i` = ``thrust`` (default ``thrust_max``, N) for each
-    live engine and ``-windmill_drag`` scaled by :math:`(V/U_1)^2` for the failed one; ``speed``
-    :math:`V`, m/s, defaults to the data's.
+    :math:`N = -\\sum_i y_i F_i`, with :math:`F_i` = ``thrust`` (default ``thrust_max``, N) for each live engine and
+    ``-windmill_drag`` scaled by :math:`(V/U_1)^2` for the failed one; ``speed`` :math:`V`, m/s, defaults to the data's.
     """
     prop = _propulsion(ac)
     k = _engine(ac, engine) - 1
     V = ac.V if speed is None else float(speed)
     drag = prop["windmill_drag"] * (V / ac.V) ** 2
-    N = 0.0
     T = prop["thrust_max"] if thrust is None else float(thrust)
+    N = 0.0
     for i, y in enumerate(prop["engine_y"]):
         N += -y * (-drag if i == k else T)
     return N
+
+
+def _failure_speed(ac: AircraftData, speed) -> float:
+    V = ac.V if speed is None else float(speed)
+    if not (math.isfinite(V) and V > 0):
+        raise ValueError(f"speed must be a positive true airspeed in m/s, not {speed!r}")
+    return V
+
+
+def _failure_thrust(prop: dict, thrust) -> float:
+    T = prop["thrust_max"] if thrust is None else float(thrust)
+    if not (math.isfinite(T) and T >= 0):
+        raise ValueError(f"thrust must be a thrust in N, 0 or more, not {thrust!r}")
+    return T
 
 
 def engine_out(
@@ -1047,9 +828,9 @@ def engine_out(
 ):
     """The lateral trim with one engine failed: sideslip, aileron and rudder at a given bank.
 
-    Steady straight flight with no rates, at ``speed``, the data's altitude and density and the
-    coefficients of the data's flight condition: zero rolling moment, the side force balancing
-    :math:`W\\cos\\theta_1\\sin\\phi` and the yawing moment balancing :func:`asymmetric_yawing_moment`.
+    Steady straight flight with no rates, at ``speed``, the data's altitude and density and the coefficients of the
+    data's flight condition: zero rolling moment, the side force balancing :math:`W\\cos\\theta_1\\sin\\phi` and the
+    yawing moment balancing :func:`asymmetric_yawing_moment`.
 
     Parameters
     ----------
@@ -1058,12 +839,9 @@ def engine_out(
     engine : int, optional
         The failed engine, 1 to n from the left; default :func:`critical_engine`.
     bank : float
-        Bank angle, rad, positive right wing down (towards the live engines
-        when engine 1 fails).
-    speed : float, optional
-        True airspeed, m/s; default the data's.
-    thrust : float, optional
-        The thrust of each live engine, N; default ``thrust_max``.
+        Bank angle, rad, positive right wing down (towards the live engines when engine 1 fails).
+    speed, thrust : float, optional
+        True airspeed, m/s, default the data's; the thrust of each live engine, N, default ``thrust_max``.
 
     Returns
     -------
@@ -1074,21 +852,17 @@ def engine_out(
     PropulsionError
         If the data have no ``[propulsion]`` section.
     ValueError
-        For an unknown engine, a single-engine airplane, a speed that is not positive, a bank of
-        90° or more, or a negative thrust.
+        For an unknown engine, a single-engine airplane, a speed that is not positive, a bank of 90° or more, or a
+        negative thrust.
     """
     prop = _propulsion(ac)
     engine = critical_engine(ac) if engine is None else _engine(ac, engine)
-    V = ac.V if speed is None else float(speed)
-    if not (math.isfinite(V) and V > 0):
-        raise ValueError(f"speed must be a positive true airspeed in m/s, not {speed!r}")
+    V = _failure_speed(ac, speed)
     phi = float(bank)
     if not (math.isfinite(phi) and abs(phi) < math.pi / 2):
         raise ValueError(f"bank must be an angle between -90 and 90 deg, not {bank!r} rad")
     qbar = ac.qbar * (V / ac.V) ** 2
-    T = prop["thrust_max"] if thrust is None else float(thrust)
-    if not (math.isfinite(T) and T >= 0):
-        raise ValueError(f"thrust must be a thrust in N, 0 or more, not {thrust!r}")
+    T = _failure_thrust(prop, thrust)
     NT = asymmetric_yawing_moment(ac, engine, V, T)
     CW = ac.m * ac.g / (qbar * ac.S)
     rhs = np.array([-CW * math.cos(ac.theta1) * math.sin(phi), 0.0, -NT / (qbar * ac.S * ac.b)])
@@ -1098,19 +872,8 @@ def engine_out(
         for name, x, x_max in (("rudder", dr, ac.dr_max), ("aileron", da, ac.da_max))
         if abs(x) > x_max
     ]
-    return EngineOut(
-        engine=engine,
-        speed=V,
-        phi=phi,
-        beta=beta,
-        da=da,
-        dr=dr,
-        thrust_live=(len(prop["engine_y"]) - 1) * T,
-        arm=abs(prop["engine_y"][engine - 1]),
-        yawing_moment=NT,
-        feasible=not reasons,
-        reason="; ".join(reasons),
-    )
+    live, arm = (len(prop["engine_y"]) - 1) * T, abs(prop["engine_y"][engine - 1])
+    return EngineOut(engine, V, phi, beta, da, dr, live, arm, NT, not reasons, "; ".join(reasons))
 
 
 def zero_sideslip_bank(
@@ -1119,30 +882,28 @@ def zero_sideslip_bank(
     """The bank, rad, at which straight flight with ``engine`` failed needs no sideslip.
 
     :func:`engine_out`'s balances with :math:`\\beta = 0`; ``engine``, ``speed`` and ``thrust`` as there.
-    Raises ``ValueError`` if no bank balances the controls' side force.
+
+    Raises
+    ------
+    ValueError
+        For an unknown engine, a speed that is not positive, a negative thrust, or if no bank balances the
+        controls' side force.
     """
     prop = _propulsion(ac)
     engine = critical_engine(ac) if engine is None else _engine(ac, engine)
-    V = ac.V if speed is None else float(speed)
+    V = _failure_speed(ac, speed)
     qbar = ac.qbar * (V / ac.V) ** 2
-    T = prop["thrust_max"] if thrust is None else float(thrust)
+    T = _failure_thrust(prop, thrust)
     NT = asymmetric_yawing_moment(ac, engine, V, T)
     CW = ac.m * ac.g / (qbar * ac.S)
-    M = np.array(
-        [
-            [CW * math.cos(ac.theta1), ac.Cyda, ac.Cydr],
-            [0.0, ac.Clda, ac.Cldr],
-            [0.0, ac.Cnda, ac.Cndr],
-        ]
-    )
+    M = np.array([[CW * math.cos(ac.theta1), ac.Cyda, ac.Cydr], [0.0, ac.Clda, ac.Cldr], [0.0, ac.Cnda, ac.Cndr]])
     sin_phi = float(np.linalg.solve(M, [0.0, 0.0, -NT / (qbar * ac.S * ac.b)])[0])
     if abs(sin_phi) >= 1:
         raise ValueError("no bank gives zero sideslip: the weight cannot balance the controls' side force")
     return math.asin(sin_phi)
 
 
-def _control_use(ac: AircraftData, engine: int, bank: float, speed: float) -> tuple[float, float]:
-    t = engine_out(ac, engine, bank=bank, speed=speed)
+def _control_use(ac: AircraftData, t: EngineOut) -> tuple[float, float]:
     return abs(t.dr) / ac.dr_max, abs(t.da) / ac.da_max
 
 
@@ -1151,7 +912,7 @@ def _vmca_at(ac: AircraftData, engine: int, bank: float) -> tuple[float, str]:
     from scipy.optimize import brentq
 
     def excess(V):
-        return max(_control_use(ac, engine, bank, V)) - 1.0
+        return max(_control_use(ac, engine_out(ac, engine, bank=bank, speed=V))) - 1.0
 
     hi = ac.V
     while excess(hi) > 0:
@@ -1162,7 +923,7 @@ def _vmca_at(ac: AircraftData, engine: int, bank: float) -> tuple[float, str]:
     if excess(lo) <= 0:
         return lo, "none"
     V = brentq(excess, lo, hi, xtol=1e-9, rtol=1e-12)
-    r, a = _control_use(ac, engine, bank, V)
+    r, a = _control_use(ac, engine_out(ac, engine, bank=bank, speed=V))
     return V, "rudder" if r >= a else "aileron"
 
 
@@ -1175,21 +936,19 @@ class MinimumControlSpeed:
     vmca : float
         True airspeed, m/s, at the data's altitude.
     limiting : str
-        ``"rudder"`` or ``"aileron"``, the control at its limit there; ``"none"`` if the controls
-        hold the failure down to 1 % of the data's speed (then ``vmca`` is that speed).
+        ``"rudder"`` or ``"aileron"``, the control at its limit there; ``"none"`` if the controls hold the failure down
+        to 1 % of the data's speed (then ``vmca`` is that speed).
     bank : float
         The bank used, rad, positive right wing down (towards the live engines).
-    thrust : float
-        The maximum thrust of one engine, N.
-    arm : float
-        The failed engine's spanwise distance from the plane of symmetry, m.
+    thrust, arm : float
+        The maximum thrust of one engine, N, and the failed engine's spanwise distance from the plane of symmetry, m.
     engine : int
         The failed engine.
     trim : EngineOut
         The lateral trim at V_MCA.
     at_limit : tuple of str
-        Every limit reached there: ``"rudder"``, ``"aileron"`` (within 10⁻⁶ of
-        its travel) and ``"bank"`` (:data:`VMCA_BANK_MAX`, when :func:`vmca` chose the bank).
+        Every limit reached there: ``"rudder"``, ``"aileron"`` (within 10⁻⁶ of its travel) and ``"bank"``
+        (:data:`VMCA_BANK_MAX`, when :func:`vmca` chose the bank).
     """
 
     vmca: float
@@ -1203,34 +962,23 @@ class MinimumControlSpeed:
 
     def as_dict(self) -> dict:
         """The JSON of ``flightdyn vmc``: SI, rad."""
-        return {
-            "vmca": self.vmca,
-            "limiting": self.limiting,
-            "bank": self.bank,
-            "thrust": self.thrust,
-            "arm": self.arm,
-            "engine": self.engine,
-            "at_limit": list(self.at_limit),
-            "beta": self.trim.beta,
-            "da": self.trim.da,
-            "dr": self.trim.dr,
-        }
+        own = {k: getattr(self, k) for k in ("vmca", "limiting", "bank", "thrust", "arm", "engine")}
+        return own | {"at_limit": list(self.at_limit)} | {k: getattr(self.trim, k) for k in ("beta", "da", "dr")}
 
 
 def vmca(ac: AircraftData, bank: float | None = None, engine: int | None = None) -> MinimumControlSpeed:
     """The minimum control speed in the air with an engine failed (14 CFR 25.149).
 
-    The lowest speed at which :func:`engine_out` holds straight flight within ``dr_max`` and
-    ``da_max``, the other engines at ``thrust_max``, at the data's ``cg``.  Pedal force is not
-    modelled.
+    The lowest speed at which :func:`engine_out` holds straight flight within ``dr_max`` and ``da_max``, the other
+    engines at ``thrust_max``, at the data's ``cg``.  Pedal force is not modelled.
 
     Parameters
     ----------
     ac : Aircraft
         With a ``[propulsion]`` section and finite ``dr_max``, ``da_max``.
     bank : float, optional
-        The bank, rad, towards the live engines (only its magnitude is used); default: the most
-        favourable bank from 0 to :data:`VMCA_BANK_MAX`.
+        The bank, rad, towards the live engines (only its magnitude is used); default: the most favourable bank from 0
+        to :data:`VMCA_BANK_MAX`.
     engine : int, optional
         Default :func:`critical_engine`.
 
@@ -1243,8 +991,8 @@ def vmca(ac: AircraftData, bank: float | None = None, engine: int | None = None)
     PropulsionError
         If the data have no ``[propulsion]`` section.
     ValueError
-        Without finite ``dr_max`` and ``da_max``, for a bank of 90° or more, or if the controls hold
-        the failure at none of 1, 2, 4, 8 and 16 times the data's speed.
+        Without finite ``dr_max`` and ``da_max``, for a bank of 90° or more, or if the controls hold the failure at
+        none of 1, 2, 4, 8 and 16 times the data's speed.
     """
     from scipy.optimize import minimize_scalar
 
@@ -1254,14 +1002,11 @@ def vmca(ac: AircraftData, bank: float | None = None, engine: int | None = None)
         raise ValueError("the minimum control speed needs the control travel: dr_max and da_max in [limits]")
     side = -1.0 if prop["engine_y"][engine - 1] > 0 else 1.0  # bank away from the failed engine
     if bank is None:
-        ends = {b: _vmca_at(ac, engine, side * b) for b in (0.0, VMCA_BANK_MAX)}
+        ends = (0.0, VMCA_BANK_MAX)
         best = minimize_scalar(
-            lambda b: _vmca_at(ac, engine, side * b)[0],
-            bounds=(0.0, VMCA_BANK_MAX),
-            method="bounded",
-            options={"xatol": 1e-11},
+            lambda b: _vmca_at(ac, engine, side * b)[0], bounds=ends, method="bounded", options={"xatol": 1e-11}
         )
-        candidates = {**ends, float(best.x): _vmca_at(ac, engine, side * float(best.x))}
+        candidates = {b: _vmca_at(ac, engine, side * b) for b in (*ends, float(best.x))}
         b = min(candidates, key=lambda k: candidates[k][0])
     else:
         b = abs(float(bank))
@@ -1269,18 +1014,13 @@ def vmca(ac: AircraftData, bank: float | None = None, engine: int | None = None)
             raise ValueError(f"bank must be an angle between 0 and 90 deg, not {bank!r} rad")
     V, limiting = _vmca_at(ac, engine, side * b)
     t = engine_out(ac, engine, bank=side * b, speed=V)
-    r, a = abs(t.dr) / ac.dr_max, abs(t.da) / ac.da_max
-    at_limit = tuple(name for name, use in (("rudder", r), ("aileron", a)) if use >= 1.0 - 1e-6)
+    at_limit = tuple(name for name, use in zip(("rudder", "aileron"), _control_use(ac, t)) if use >= 1.0 - 1e-6)
     if bank is None and b >= VMCA_BANK_MAX - 1e-9:
         at_limit += ("bank",)
-    return MinimumControlSpeed(
-        V, limiting, side * b, prop["thrust_max"], abs(prop["engine_y"][engine - 1]), engine, t, at_limit
-    )
+    arm = abs(prop["engine_y"][engine - 1])
+    return MinimumControlSpeed(V, limiting, side * b, prop["thrust_max"], arm, engine, t, at_limit)
 
 
-# --------------------------------------------------------------------------
-# The neutral point built up, stick-free stability, performance
-# --------------------------------------------------------------------------
 def downwash_gradient(wing_lift_slope: float, aspect_ratio: float) -> float:
     """Downwash gradient estimate :math:`d\\epsilon/d\\alpha = 2C_{L_{\\alpha,w}}/(\\pi A)` (lift slope per rad)."""
     return 2.0 * wing_lift_slope / (math.pi * aspect_ratio)
@@ -1292,32 +1032,27 @@ def tail_buildup(ac: AircraftData, tail_area: float, tail_arm: float, downwash: 
     Takes :math:`C_{L_{i_h}} = \\eta\\,(S_t/S)\\,C_{L_{\\alpha,t}}` from the data, the tail's lift slope
     :math:`\\Delta C_{L_\\alpha} = C_{L_{i_h}}(1 - d\\epsilon/d\\alpha)` and
     :math:`\\Delta C_{m_\\alpha} = -\\eta V_H C_{L_{\\alpha,t}}(1 - d\\epsilon/d\\alpha)`,
-    :math:`V_H = S_t l_t/S\\bar c`; the wing-body's aerodynamic centre is the one that makes the
-    lift-weighted mean of the two centres the data's :func:`neutral_point`.
+    :math:`V_H = S_t l_t/S\\bar c`; the wing-body's aerodynamic centre is the one that makes the lift-weighted mean of
+    the two centres the data's :func:`neutral_point`.
 
     Parameters
     ----------
     ac : Aircraft
-    tail_area, tail_arm : float
-        :math:`S_t`, m², and :math:`l_t`, m (centre of gravity to the tail's
-        aerodynamic centre).
-    downwash : float
+    tail_area, tail_arm, downwash : float
+        :math:`S_t`, m², :math:`l_t`, m (centre of gravity to the tail's aerodynamic centre), and
         :math:`d\\epsilon/d\\alpha`.
 
     Returns
     -------
     dict
-        ``eta_CLa_t`` (:math:`\\eta C_{L_{\\alpha,t}}`, per rad, from ``CLih``),
-        ``VH``, ``arm_data`` (:math:`l_t` implied by ``Cmih/CLih``, m),
-        ``dCma_tail`` and ``dCLa_tail`` (per rad), ``CNa_wb`` (the rest of the
-        normal-force slope), ``h_ac_t`` and ``h_ac_wb`` (the aerodynamic
-        centres, fractions of :math:`\\bar c`), ``np_shift``
-        (:math:`h_n - h_{ac,wb}`, the tail's share of the neutral point) and
-        ``Cma_wb`` (the wing-body's pitch stiffness about the centre of gravity).
+        ``eta_CLa_t`` (:math:`\\eta C_{L_{\\alpha,t}}`, per rad, from ``CLih``), ``VH``, ``arm_data`` (:math:`l_t`
+        implied by ``Cmih/CLih``, m), ``dCma_tail`` and ``dCLa_tail`` (per rad), ``CNa_wb`` (the rest of the
+        normal-force slope), ``h_ac_t`` and ``h_ac_wb`` (the aerodynamic centres, fractions of :math:`\\bar c`),
+        ``np_shift`` (:math:`h_n - h_{ac,wb}`, the tail's share of the neutral point) and ``Cma_wb`` (the wing-body's
+        pitch stiffness about the centre of gravity).
     """
     eta_a = ac.CLih * ac.S / tail_area
     VH = tail_area * tail_arm / (ac.S * ac.cbar)
-    dCma = -eta_a * VH * (1.0 - downwash)
     dCLa = ac.CLih * (1.0 - downwash)
     CNa = normal_force_slope(ac)
     CNa_wb = CNa - dCLa
@@ -1328,7 +1063,7 @@ def tail_buildup(ac: AircraftData, tail_area: float, tail_arm: float, downwash: 
         "eta_CLa_t": eta_a,
         "VH": VH,
         "arm_data": -ac.Cmih / ac.CLih * ac.cbar,
-        "dCma_tail": dCma,
+        "dCma_tail": -eta_a * VH * (1.0 - downwash),
         "dCLa_tail": dCLa,
         "CNa_wb": CNa_wb,
         "h_ac_t": h_t,
@@ -1344,14 +1079,17 @@ def stick_free_neutral_point(
     """The stick-free neutral point, fraction of :math:`\\bar c`, with assumed hinge moments.
 
     :func:`tail_buildup`'s lift-weighted mean with the tail's lift slope times
-    :math:`f = 1 - \\tau C_{h_\\alpha}/C_{h_\\delta}`, :math:`\\tau = C_{L_{\\delta_e}}/C_{L_{i_h}}`.
-    ``Cha``, ``Chd``: the elevator's hinge-moment derivatives, per rad; the other arguments as
-    :func:`tail_buildup`.
+    :math:`f = 1 - \\tau C_{h_\\alpha}/C_{h_\\delta}`, :math:`\\tau = C_{L_{\\delta_e}}/C_{L_{i_h}}`.  ``Cha``, ``Chd``:
+    the elevator's hinge-moment derivatives, per rad; the other arguments as :func:`tail_buildup`.
     """
     t = tail_buildup(ac, tail_area, tail_arm, downwash)
-    f = 1.0 - (ac.CLde / ac.CLih) * Cha / Chd
-    tail = f * t["dCLa_tail"]
+    tail = (1.0 - (ac.CLde / ac.CLih) * Cha / Chd) * t["dCLa_tail"]
     return (t["CNa_wb"] * t["h_ac_wb"] + tail * t["h_ac_t"]) / (t["CNa_wb"] + tail)
+
+
+def _force_per_margin(ac: AircraftData, Chd, elevator_area, elevator_chord, gearing, eta) -> float:
+    """:math:`G\\eta S_e c_e (W/S)(C_{h_\\delta}/C_{m_{\\delta_e}})`: stick force per unit margin, N."""
+    return gearing * eta * elevator_area * elevator_chord * (ac.m * ac.g / ac.S) * (Chd / ac.Cmde)
 
 
 def stick_force_per_speed(
@@ -1368,45 +1106,30 @@ def stick_force_per_speed(
 ) -> float:
     """The stick-force gradient at the data's speed of a manual elevator trimmed to zero force, N per m/s.
 
-    .. math::
-        \\frac{dF}{dV} = -\\frac{2}{V_1}\\,G\\,\\eta\\,S_e c_e\\,\\frac{W}{S}\\,
-            \\frac{C_{h_\\delta}}{C_{m_{\\delta_e}}}\\,(h_n' - h),
-
-    with :math:`h_n'` of :func:`stick_free_neutral_point` (same first six arguments).
-    ``elevator_area``, ``elevator_chord`` in m², m; ``gearing`` :math:`G`, rad of elevator per m of
-    stick travel; ``eta`` the tail's dynamic-pressure ratio.
+    :math:`dF/dV = -(2/V_1) G\\eta S_e c_e (W/S)(C_{h_\\delta}/C_{m_{\\delta_e}})(h_n' - h)`, with :math:`h_n'` of
+    :func:`stick_free_neutral_point` (same first six arguments).  ``elevator_area``, ``elevator_chord`` in m², m;
+    ``gearing`` :math:`G`, rad of elevator per m of stick travel; ``eta`` the tail's dynamic-pressure ratio.
     """
     hn_free = stick_free_neutral_point(ac, Cha, Chd, tail_area, tail_arm, downwash)
     return -2.0 / ac.V * _force_per_margin(ac, Chd, elevator_area, elevator_chord, gearing, eta) * (hn_free - ac.cg)
 
 
-def _force_per_margin(ac: AircraftData, Chd, elevator_area, elevator_chord, gearing, eta) -> float:
-    """:math:`G\\eta S_e c_e (W/S)(C_{h_\\delta}/C_{m_{\\delta_e}})`: stick force per unit margin, N."""
-    return gearing * eta * elevator_area * elevator_chord * (ac.m * ac.g / ac.S) * (Chd / ac.Cmde)
-
-
 def drag_polar(ac: AircraftData) -> dict:
     """The parabolic drag polar :math:`C_D = C_{D_0} + KC_L^2` through the data's trim point, with its slope.
 
-    :math:`K = C_{D_\\alpha}/(2C_{L_\\alpha}C_{L_1})`, :math:`C_{D_0} = C_{D_1} - KC_{L_1}^2`.  Returns
-    ``CD0``, ``K``, the span efficiency ``e`` = :math:`1/(\\pi A K)`, ``LD_max`` =
-    :math:`1/(2\\sqrt{KC_{D_0}})` and ``CL_md`` = :math:`\\sqrt{C_{D_0}/K}` (least drag).
+    :math:`K = C_{D_\\alpha}/(2C_{L_\\alpha}C_{L_1})`, :math:`C_{D_0} = C_{D_1} - KC_{L_1}^2`.  Returns ``CD0``, ``K``,
+    the span efficiency ``e`` = :math:`1/(\\pi A K)`, ``LD_max`` = :math:`1/(2\\sqrt{KC_{D_0}})` and ``CL_md`` =
+    :math:`\\sqrt{C_{D_0}/K}` (least drag).
     """
     K = ac.CDalpha / (2.0 * ac.CLalpha * ac.CL1)
     CD0 = ac.CD1 - K * ac.CL1**2
-    A = ac.b**2 / ac.S
-    return {
-        "CD0": CD0,
-        "K": K,
-        "e": 1.0 / (math.pi * A * K),
-        "LD_max": 1.0 / (2.0 * math.sqrt(K * CD0)),
-        "CL_md": math.sqrt(CD0 / K),
-    }
+    e = 1.0 / (math.pi * (ac.b**2 / ac.S) * K)
+    return {"CD0": CD0, "K": K, "e": e, "LD_max": 1.0 / (2.0 * math.sqrt(K * CD0)), "CL_md": math.sqrt(CD0 / K)}
 
 
 def thrust_required(ac: AircraftData, speed) -> np.ndarray:
-    """The drag in steady level flight at ``speed`` (m/s, array_like), N: the polar of :func:`drag_polar`
-    at the data's weight and air density."""
+    """The drag in steady level flight at ``speed`` (m/s, array_like), N: the polar of :func:`drag_polar` at the
+    data's weight and air density."""
     V = np.asarray(speed, dtype=float)
     p = drag_polar(ac)
     qbar = 0.5 * _density(ac) * V**2
@@ -1422,10 +1145,9 @@ def minimum_drag_speed(ac: AircraftData) -> float:
 def munk_fuselage(ac: AircraftData, length: float, diameter: float, fill: float = 0.8) -> dict:
     """Munk's slender-body estimate of a fuselage's pitch stiffness, per rad.
 
-    :math:`\\Delta C_{m_\\alpha} = 2(k_2 - k_1)\\mathcal V/(S\\bar c)`, with the apparent-mass factors
-    :math:`k_1, k_2` of a prolate spheroid of fineness ``length/diameter`` and :math:`\\mathcal V`
-    ``fill`` times the volume of the cylinder of ``length`` and ``diameter`` (m).  No wing upwash
-    or downwash.
+    :math:`\\Delta C_{m_\\alpha} = 2(k_2 - k_1)\\mathcal V/(S\\bar c)`, with the apparent-mass factors :math:`k_1, k_2`
+    of a prolate spheroid of fineness ``length/diameter`` and :math:`\\mathcal V` ``fill`` times the volume of the
+    cylinder of ``length`` and ``diameter`` (m).  No wing upwash or downwash.
 
     Returns ``k1``, ``k2``, ``volume`` (m³) and ``dCma`` (per rad, positive: destabilising).
     """
@@ -1453,15 +1175,13 @@ def stick_force_per_g(
 ) -> float:
     """The pull per g of a manual elevator in a steady pull-up, N per g.
 
-    :math:`dF/dn = G\\eta S_e c_e (W/S)(C_{h_\\delta}/C_{m_{\\delta_e}})(h_m' - h)`, with the stick-free
-    manoeuvre point :math:`h_m' = h_n' - C'_{m_q,np}/2\\mu`, the tail's share of :math:`C_{m_q}`
-    reduced by :func:`stick_free_neutral_point`'s factor :math:`f`.  Arguments as
-    :func:`stick_force_per_speed`.
+    :math:`dF/dn = G\\eta S_e c_e (W/S)(C_{h_\\delta}/C_{m_{\\delta_e}})(h_m' - h)`, with the stick-free manoeuvre point
+    :math:`h_m' = h_n' - C'_{m_q,np}/2\\mu`, the tail's share of :math:`C_{m_q}` reduced by
+    :func:`stick_free_neutral_point`'s factor :math:`f`.  Arguments as :func:`stick_force_per_speed`.
     """
     t = tail_buildup(ac, tail_area, tail_arm, downwash)
     f = 1.0 - (ac.CLde / ac.CLih) * Cha / Chd
-    cmq_tail = 2.0 * t["dCma_tail"] / (1.0 - downwash) * tail_arm / ac.cbar
-    cmq_free = ac.Cmq - (1.0 - f) * cmq_tail
+    cmq_free = ac.Cmq - (1.0 - f) * (2.0 * t["dCma_tail"] / (1.0 - downwash) * tail_arm / ac.cbar)
     hn_free = stick_free_neutral_point(ac, Cha, Chd, tail_area, tail_arm, downwash)
     CNa = normal_force_slope(ac)
     cma_free = -CNa * (hn_free - ac.cg)

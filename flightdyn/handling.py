@@ -15,14 +15,14 @@ by the CAP alone), Class IV's roll performance, and Table VI's Class IV row for 
 and ground attack.
 
 The limits are read at import from ``LIMITS_FILE`` (``flightdyn/data/standards/mil-f-8785c.toml``),
-each with its clause and the transcriptions it was taken from (:attr:`Requirement.verified` is False
-where fewer than two agree); a missing or malformed value raises :class:`ValueError` naming the
-file and field.
+each with its clause and sources (:attr:`Requirement.verified` is False where fewer than two
+transcriptions agree); a missing or malformed value raises :class:`ValueError` naming the file and field.
 """
 
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from dataclasses import dataclass, field
 from importlib import resources
@@ -31,38 +31,12 @@ from .aircraft import AircraftData
 from .modes import Mode, modes
 
 __all__ = [
-    "Requirement",
-    "Assessment",
-    "CATEGORIES",
-    "CLASSES",
-    "aircraft_class",
-    "requirements",
-    "roll_performance_limits",
-    "REQUIREMENTS",
-    "REQUIREMENTS_BY_CATEGORY",
-    "ROLL_PERFORMANCE",
-    "n_alpha",
-    "cap",
-    "CAP_UNIT",
-    "level_short_period_damping",
-    "level_short_period_frequency",
-    "level_phugoid",
-    "level_dutch_roll",
-    "level_roll",
-    "level_spiral",
-    "level_roll_spiral",
-    "level_roll_performance",
-    "dutch_roll_phi_beta",
-    "dutch_roll_zeta_wn_minimum",
-    "PHI_BETA_THRESHOLD",
-    "assess",
-    "assess_modes",
-    "LEVEL_MODES",
-    "SHAPES_READ",
-    "levels",
-    "FAILS",
-    "UNRATED",
-]
+    "Requirement", "Assessment", "CATEGORIES", "CLASSES", "aircraft_class", "requirements", "roll_performance_limits",
+    "REQUIREMENTS", "REQUIREMENTS_BY_CATEGORY", "ROLL_PERFORMANCE", "n_alpha", "cap", "CAP_UNIT",
+    "level_short_period_damping", "level_short_period_frequency", "level_phugoid", "level_dutch_roll", "level_roll",
+    "level_spiral", "level_roll_spiral", "level_roll_performance", "dutch_roll_phi_beta", "dutch_roll_zeta_wn_minimum",
+    "PHI_BETA_THRESHOLD", "assess", "assess_modes", "LEVEL_MODES", "SHAPES_READ", "levels", "FAILS", "UNRATED",
+]  # fmt: skip
 
 #: The value returned when even the Level 3 limits are not met.
 FAILS = 4
@@ -89,7 +63,7 @@ def aircraft_class(text: str | None, default: str = "III") -> str:
     if text is None or text == "":
         return default
     name = str(text).strip().upper()
-    name = {"II": "II-L"}.get(name, name)
+    name = "II-L" if name == "II" else name
     if name not in CLASSES:
         raise ValueError(f"airplane class must be one of I, II (II-L, II-C), III, IV, not {text!r}")
     return name
@@ -114,8 +88,7 @@ class Requirement:
         False where fewer than two transcriptions agree on the limits.
     sources : str
         The transcriptions the limits were taken from, and any disagreement.
-    category : str
-    aircraft_class : str
+    category, aircraft_class : str
     """
 
     key: str
@@ -132,11 +105,7 @@ class Requirement:
         lo, hi = self.levels[level]
         if lo is not None and hi is not None:
             return f"{lo:g} to {hi:g}"
-        if lo is not None:
-            return f">= {lo:g}"
-        if hi is not None:
-            return f"<= {hi:g}"
-        return "no limit"
+        return f">= {lo:g}" if lo is not None else f"<= {hi:g}" if hi is not None else "no limit"
 
     @functools.cached_property
     def texts(self) -> dict:
@@ -148,22 +117,14 @@ class Requirement:
 LIMITS_FILE = "data/standards/mil-f-8785c.toml"
 #: The requirements of :func:`requirements`, by key, in their order (``"dutch-roll"`` holds three).
 _LAYOUT = (
-    "short-period-damping",
-    "short-period-frequency",
-    "phugoid-zeta",
-    "phugoid-t2",
+    *("short-period-damping", "short-period-frequency", "phugoid-zeta", "phugoid-t2"),
     ("dutch-roll", {"zeta": "dutch-roll-zeta", "zeta_wn": "dutch-roll-zeta-wn", "wn": "dutch-roll-wn"}),
-    "roll",
-    "spiral",
-    "roll-spiral",
+    *("roll", "spiral", "roll-spiral"),
 )
 #: Requirements that apply to some categories and classes only.
 _OPTIONAL = ("short-period-wn",)
 #: The keys of every requirement in the file.
-_REQUIREMENT_KEYS = (
-    *(k for e in _LAYOUT for k in ((e,) if isinstance(e, str) else tuple(e[1].values()))),
-    *_OPTIONAL,
-)
+_REQUIREMENT_KEYS = (*(k for e in _LAYOUT for k in ((e,) if isinstance(e, str) else e[1].values())), *_OPTIONAL)
 _SPEED_RANGES = ("L", "M", "H")
 _TEXT_FIELDS = {"clause": str, "quantity": str, "sources": str, "verified": bool}
 _REQUIRED = object()
@@ -250,20 +211,18 @@ def _parse(text: str) -> dict:
     requirements = {}
     for key in _REQUIREMENT_KEYS:
         rows = [_row(raw, key, i, names) for i in range(len(_at(raw, key, "rows", kind=list)))]
-        for cat in CATEGORIES if key not in _OPTIONAL else ():
-            for klass in CLASSES:
-                if _match(rows, cat, klass) is None:
-                    raise _Bad((key, "rows"), f"no row for Category {cat}, Class {klass}")
+        for cat, klass in itertools.product(CATEGORIES if key not in _OPTIONAL else (), CLASSES):
+            if _match(rows, cat, klass) is None:
+                raise _Bad((key, "rows"), f"no row for Category {cat}, Class {klass}")
         requirements[key] = rows
     pb, ixf, ixa = "dutch-roll-phi-beta", "roll-performance-ixf", "roll-performance-ixa"
-    ixa_times: dict = {}
-    for klass in ("I", "II-L", "II-C"):
-        ixa_times[klass] = {}
-        for cat in CATEGORIES:
-            if len(_at(raw, ixa, klass, cat, "times", kind=list)) != 3:
-                raise _Bad((ixa, klass, cat, "times"), "expected the times of Levels 1, 2 and 3")
-            times = (_at(raw, ixa, klass, cat, "times", j, kind=float) for j in range(3))
-            ixa_times[klass][cat] = (_at(raw, ixa, klass, cat, "bank", kind=int), *times)
+
+    def ixa_times(*path) -> tuple:
+        if len(_at(raw, *path, "times", kind=list)) != 3:
+            raise _Bad((*path, "times"), "expected the times of Levels 1, 2 and 3")
+        return (_at(raw, *path, "bank", kind=int), *(_at(raw, *path, "times", j, kind=float) for j in range(3)))
+
+    ixa_table = {klass: {cat: ixa_times(ixa, klass, cat) for cat in CATEGORIES} for klass in ("I", "II-L", "II-C")}
     return {
         "requirements": requirements,
         "phi-beta": {
@@ -283,7 +242,7 @@ def _parse(text: str) -> dict:
         "ixa": {
             "clause": _at(raw, ixa, "clause", kind=str),
             "sources": _sources(_at(raw, ixa, "sources", kind=str), (ixa, "sources"), names),
-            "times": ixa_times,
+            "times": ixa_table,
         },
     }
 
@@ -304,14 +263,7 @@ def _requirement(key: str, cat: str, klass: str) -> Requirement | None:
     if row is None:
         return None
     return Requirement(
-        key,
-        row["clause"],
-        row["quantity"],
-        dict(row["levels"]),
-        verified=row.get("verified", True),
-        sources=row["sources"],
-        category=cat,
-        aircraft_class=klass,
+        key, row["clause"], row["quantity"], dict(row["levels"]), row.get("verified", True), row["sources"], cat, klass
     )
 
 
@@ -323,11 +275,7 @@ def _category(cat: str, klass: str = "III") -> dict:
             req[entry] = _requirement(entry, cat, klass)
         else:
             req[entry[0]] = {name: _requirement(key, cat, klass) for name, key in entry[1].items()}
-    for key in _OPTIONAL:
-        r = _requirement(key, cat, klass)
-        if r is not None:
-            req[key] = r
-    return req
+    return req | {key: r for key in _OPTIONAL if (r := _requirement(key, cat, klass)) is not None}
 
 
 #: The requirements of each class and flight-phase category: ``REQUIREMENTS_BY_CLASS["I"]["C"]``.
@@ -339,12 +287,9 @@ REQUIREMENTS = REQUIREMENTS_BY_CATEGORY["B"]
 #: Clause 3.3.1.1: above this value of ``wn_d^2 |phi/beta|_d``, (rad/s)^2, the minimum
 #: ``zeta_d wn_d`` is raised (:func:`dutch_roll_zeta_wn_minimum`).
 PHI_BETA_THRESHOLD = _table()["phi-beta"]["threshold"]
-
 #: Clause 3.3.4.2, Table IXf: Class III, time to achieve a 30° bank angle change, s, by category,
 #: level and speed range ("L" below 1.8 V_min, "M", "H" above 0.7 V_max).
 ROLL_PERFORMANCE = {cat: {lv: dict(t) for lv, t in by_lv.items()} for cat, by_lv in _table()["ixf"]["times"].items()}
-
-
 #: Clause 3.3.4.2, Table IXa: Classes I and II, by class and category: ``(bank angle change, deg,
 #: time of Levels 1, 2, 3, s)``.
 ROLL_PERFORMANCE_IXA = {k: dict(v) for k, v in _table()["ixa"]["times"].items()}
@@ -386,10 +331,12 @@ def _level(x: float, req: Requirement) -> int | str:
     given = sorted(req.levels)
     if not given:  # a clause that permits no level (a coupled roll-spiral mode in Category A)
         return FAILS
-    for level in given:
-        if _within(x, req.levels[level]):
-            return level
-    return FAILS if given[-1] == 3 else UNRATED
+    return next((lv for lv in given if _within(x, req.levels[lv])), FAILS if given[-1] == 3 else UNRATED)
+
+
+def _floor_level(wn: float, floor: Requirement) -> int:
+    """The level of ``wn`` against the short-period frequency floor (Level 3 has none)."""
+    return next((lv for lv in sorted(floor.levels) if _within(wn, floor.levels[lv])), 3)
 
 
 def n_alpha(ac: AircraftData) -> float:
@@ -399,9 +346,7 @@ def n_alpha(ac: AircraftData) -> float:
 
 def cap(wn_sp: float, nalpha: float) -> float:
     """Control anticipation parameter ``wn_sp**2 / (n/alpha)``, :data:`CAP_UNIT`; NaN unless ``nalpha > 0``."""
-    if not nalpha > 0:
-        return math.nan
-    return wn_sp * wn_sp / nalpha
+    return wn_sp * wn_sp / nalpha if nalpha > 0 else math.nan
 
 
 def level_short_period_damping(zeta: float, category: str = "B", klass: str = "III") -> int:
@@ -415,17 +360,13 @@ def level_short_period_damping(zeta: float, category: str = "B", klass: str = "I
 
 def level_short_period_frequency(wn_sp: float, nalpha: float, category: str = "B", klass: str = "III") -> int:
     """Level of the short-period frequency (clause 3.2.2.1.1): the worse of its CAP's level and,
-    where the category and class have one, the floor on ``wn_sp``, rad/s.
-
-    ``nalpha`` in g/rad (``n_alpha``).  Category B: Level 1 for ``0.085 <= CAP <= 3.6``,
-    Level 2 for ``0.038 <= CAP <= 10``, Level 3 for ``CAP >= 0.038``.
+    where the category and class have one, the floor on ``wn_sp``, rad/s.  ``nalpha`` in g/rad
+    (``n_alpha``).
     """
     req = requirements(category, klass)
     level = _level(cap(wn_sp, nalpha), req["short-period-frequency"])
     if "short-period-wn" in req and level != FAILS:
-        floor = req["short-period-wn"]
-        wn_level = next((lv for lv in sorted(floor.levels) if _within(wn_sp, floor.levels[lv])), 3)
-        level = max(level, wn_level)
+        level = max(level, _floor_level(wn_sp, req["short-period-wn"]))
     return level
 
 
@@ -443,10 +384,8 @@ def level_phugoid(zeta: float | None, t_double: float | None = None, category: s
     both ``None`` (two stable real roots) is Level 1.
     """
     req = requirements(category, klass)
-    if zeta is not None:
-        level = _level(zeta, req["phugoid-zeta"])
-        if level != UNRATED:
-            return level
+    if zeta is not None and (level := _level(zeta, req["phugoid-zeta"])) != UNRATED:
+        return level
     if t_double is None:
         return 1 if zeta is None else FAILS
     return _level(t_double, req["phugoid-t2"])
@@ -485,12 +424,9 @@ def level_dutch_roll(zeta: float, wn: float, phi_beta: float = 0.0, category: st
     """
     reqs = requirements(category, klass)["dutch-roll"]
     for level in (1, 2, 3):
-        if (
-            zeta >= reqs["zeta"].levels[level][0]
-            and wn >= reqs["wn"].levels[level][0]
-            and zeta * wn >= dutch_roll_zeta_wn_minimum(level, phi_beta, category, klass)
-        ):
-            return level
+        if zeta >= reqs["zeta"].levels[level][0] and wn >= reqs["wn"].levels[level][0]:
+            if zeta * wn >= dutch_roll_zeta_wn_minimum(level, phi_beta, category, klass):
+                return level
     return FAILS
 
 
@@ -501,16 +437,12 @@ def level_roll(tau: float, category: str = "B", klass: str = "III") -> int:
 
 def level_spiral(t_double: float | None, category: str = "B", klass: str = "III") -> int:
     """Level of a spiral's time to double, s (clause 3.3.1.3, Table VIII); ``None`` (stable) is Level 1."""
-    if t_double is None:
-        return 1
-    return _level(t_double, requirements(category, klass)["spiral"])
+    return 1 if t_double is None else _level(t_double, requirements(category, klass)["spiral"])
 
 
 def level_roll_spiral(zeta_wn: float, category: str = "B", klass: str = "III") -> int:
-    """Level of a coupled roll-spiral oscillation by its ``zeta_RS wn_RS``, rad/s (clause 3.3.1.4).
-
-    Categories B and C: Level 1 ``>= 0.5``, Level 2 ``>= 0.3``, Level 3 ``>= 0.15``; Category A:
-    always :data:`FAILS`.
+    """Level of a coupled roll-spiral oscillation by its ``zeta_RS wn_RS``, rad/s (clause 3.3.1.4);
+    Category A: always :data:`FAILS`.
 
     >>> level_roll_spiral(0.6, "B"), level_roll_spiral(0.6, "A")
     (1, 4)
@@ -533,13 +465,10 @@ class Assessment:
 
     Attributes
     ----------
-    mode : str
-    quantity : str
+    mode, quantity, unit, clause, category : str
     value : float
-    unit : str
     level : int or str
         1, 2, 3, :data:`FAILS` or :data:`UNRATED`.
-    clause : str
     limits : str
         The Level 1 limits in words.
     verified : bool
@@ -550,7 +479,6 @@ class Assessment:
         Key of the :class:`Requirement` used, empty if none.
     levels : dict
         Level -> the limits of that level in words.
-    category : str
     """
 
     mode: str
@@ -568,79 +496,38 @@ class Assessment:
 
     def as_dict(self) -> dict:
         """The JSON form of ``flightdyn handling --json``."""
-        value = None if self.value is None or not math.isfinite(self.value) else float(self.value)
-        return {
-            "mode": self.mode,
-            "quantity": self.quantity,
-            "value": value,
-            "unit": self.unit,
-            "level": self.level,
-            "clause": self.clause,
-            "limits": {str(k): v for k, v in self.levels.items()},
-            "verified": self.verified,
-            "note": self.note,
-            "category": self.category,
-        }
+        out = {k: getattr(self, k) for k in ("mode", "quantity", "value", "unit", "level", "clause", "limits")}
+        out["value"] = None if self.value is None or not math.isfinite(self.value) else float(self.value)
+        out["limits"] = {str(k): v for k, v in self.levels.items()}
+        return out | {"verified": self.verified, "note": self.note, "category": self.category}
 
 
-def _rated(
-    mode: str,
-    quantity: str,
-    value: float,
-    unit: str,
-    level,
-    req: Requirement,
-    note: str = "",
-    levels: dict | None = None,
-) -> Assessment:
-    if levels is None:
-        levels = dict(req.texts)
+def _rated(mode, quantity, value, unit, level, req: Requirement, note="", levels=None) -> Assessment:
+    levels = dict(req.texts) if levels is None else levels
+    first = levels[1] if 1 in levels else (req.limits_text(min(req.levels)) if req.levels else "not permitted")
     return Assessment(
-        mode,
-        quantity,
-        value,
-        unit,
-        level,
-        req.clause,
-        levels[1] if 1 in levels else (req.limits_text(min(req.levels)) if req.levels else "not permitted"),
-        req.verified,
-        note,
-        req.key,
-        levels,
-        req.category,
+        mode, quantity, value, unit, level, req.clause, first, req.verified, note, req.key, levels, req.category
     )
-
-
-def _real_pair(m: Mode) -> tuple[float, float]:
-    """The two real roots of a split pair, least stable first."""
-    r1, r2 = sorted((z.real for z in m.eigenvalues), reverse=True)
-    return r1, r2
 
 
 def _short_period(sp: Mode, nalpha: float, category: str, klass: str) -> list[Assessment]:
     R = requirements(category, klass)
     rz, rf = R["short-period-damping"], R["short-period-frequency"]
+    rate = functools.partial(_rated, "short-period")
     note = ""
     if sp.kind == "real-pair":
-        r1, r2 = _real_pair(sp)
+        r1, r2 = sorted((z.real for z in sp.eigenvalues), reverse=True)
         if r1 >= 0:
-            t2 = sp.t_double if sp.t_double is not None else math.inf
             why = (
                 "split into two real roots, one divergent: clause 3.2.2.1.2 gives only damping-ratio "
                 f"limits (Level 3: zeta_sp >= {rz.levels[3][0]:g}) and no time-to-double allowance, "
                 "so an aperiodic divergence fails it"
             )
+            t2 = sp.t_double if sp.t_double is not None else math.inf
+            no_wn = "fails: the divergent pair has no natural frequency"
             return [
-                _rated("short-period", "T2 (real root)", t2, "s", FAILS, rz, why),
-                _rated(
-                    "short-period",
-                    "wn_sp^2/(n/alpha)",
-                    math.nan,
-                    CAP_UNIT,
-                    FAILS,
-                    rf,
-                    "fails: the divergent pair has no natural frequency",
-                ),
+                rate("T2 (real root)", t2, "s", FAILS, rz, why),
+                rate("wn_sp^2/(n/alpha)", math.nan, CAP_UNIT, FAILS, rf, no_wn),
             ]
         # Two stable real roots: the quadratic (s - r1)(s - r2) = s^2 + 2 zeta wn s + wn^2, zeta >= 1.
         wn = math.sqrt(r1 * r2)
@@ -656,97 +543,61 @@ def _short_period(sp: Mode, nalpha: float, category: str, klass: str) -> list[As
             "(CLalpha <= 0) and the CAP is undefined"
         )
     out = [
-        _rated("short-period", "zeta_sp", zeta, "-", level_short_period_damping(zeta, category, klass), rz, note),
-        _rated("short-period", "wn_sp^2/(n/alpha)", c, CAP_UNIT, cap_level, rf, cap_note),
+        rate("zeta_sp", zeta, "-", _level(zeta, rz), rz, note),
+        rate("wn_sp^2/(n/alpha)", c, CAP_UNIT, cap_level, rf, cap_note),
     ]
     if "short-period-wn" in R:
         floor = R["short-period-wn"]
-        wn_level = next((lv for lv in sorted(floor.levels) if _within(wn, floor.levels[lv])), 3)
-        out.append(
-            _rated(
-                "short-period",
-                "wn_sp",
-                wn,
-                "rad/s",
-                wn_level,
-                floor,
-                note,
-                {**floor.texts, 3: "no floor"},
-            )
-        )
+        out.append(rate("wn_sp", wn, "rad/s", _floor_level(wn, floor), floor, note, {**floor.texts, 3: "no floor"}))
     return out
 
 
 def _phugoid(ph: Mode, category: str, klass: str) -> Assessment:
     R = requirements(category, klass)
+    rz, rt = R["phugoid-zeta"], R["phugoid-t2"]
     level = level_phugoid(ph.zeta, ph.t_double, category, klass)
-    levels = {
-        1: R["phugoid-zeta"].limits_text(1),
-        2: R["phugoid-zeta"].limits_text(2),
-        3: "T2 " + R["phugoid-t2"].limits_text(3) + " s",
-    }
+    levels = {1: rz.limits_text(1), 2: rz.limits_text(2), 3: "T2 " + rt.limits_text(3) + " s"}
     if ph.t_double is not None and (ph.zeta is None or ph.zeta < 0):
-        return _rated(
-            "phugoid",
-            "T2",
-            ph.t_double,
-            "s",
-            level,
-            R["phugoid-t2"],
-            "unstable: Level 3 is stated on the time to double",
-            levels,
-        )
+        note = "unstable: Level 3 is stated on the time to double"
+        return _rated("phugoid", "T2", ph.t_double, "s", level, rt, note, levels)
     note = "two stable real roots: no oscillation" if ph.zeta is None else ""
-    return _rated(
-        "phugoid", "zeta_p", ph.zeta if ph.zeta is not None else math.nan, "-", level, R["phugoid-zeta"], note, levels
-    )
+    return _rated("phugoid", "zeta_p", ph.zeta if ph.zeta is not None else math.nan, "-", level, rz, note, levels)
 
 
 def _dutch_roll(dr: Mode, category: str, klass: str) -> list[Assessment]:
     reqs = requirements(category, klass)["dutch-roll"]
+    rz, rate = reqs["zeta"], functools.partial(_rated, "dutch-roll")
     if dr.kind == "real-pair":
-        r1, _ = _real_pair(dr)
+        r1, _ = sorted((z.real for z in dr.eigenvalues), reverse=True)
         if r1 >= 0:
             t2 = dr.t_double if dr.t_double is not None else math.inf
             why = (
                 "split into two real roots, one divergent: clause 3.3.1.1 needs zeta_d >= "
-                f"{reqs['zeta'].levels[3][0]:g} for Level 3 and, unlike clause 3.3.1.3 for the spiral, "
+                f"{rz.levels[3][0]:g} for Level 3 and, unlike clause 3.3.1.3 for the spiral, "
                 "gives no time-to-double allowance"
             )
-            return [_rated("dutch-roll", "T2 (real root)", t2, "s", FAILS, reqs["zeta"], why)]
+            return [rate("T2 (real root)", t2, "s", FAILS, rz, why)]
         why = (
             "not rated: split into two stable real roots; clause 3.3.1.1 limits the damping and "
             "frequency of an oscillation and states nothing for a non-oscillatory pair"
         )
-        return [_rated("dutch-roll", "real roots", r1, "1/s", UNRATED, reqs["zeta"], why)]
+        return [rate("real roots", r1, "1/s", UNRATED, rz, why)]
     x = dutch_roll_phi_beta(dr)
-    out = [
-        _rated("dutch-roll", "zeta_d", dr.zeta, "-", _level(dr.zeta, reqs["zeta"]), reqs["zeta"]),
-        _rated("dutch-roll", "wn_d", dr.wn, "rad/s", _level(dr.wn, reqs["wn"]), reqs["wn"]),
-    ]
     minima = {lv: dutch_roll_zeta_wn_minimum(lv, x, category, klass) for lv in (1, 2, 3)}
     zw = dr.zeta * dr.wn
     level = next((lv for lv in (1, 2, 3) if zw >= minima[lv]), FAILS)
+    texts = {lv: f">= {minima[lv]:.3g}" for lv in (1, 2, 3)}
     note = ""
     if x > PHI_BETA_THRESHOLD:
         note = (
             f"wn_d^2 |phi/beta|_d = {x:.3g} (rad/s)^2 > {PHI_BETA_THRESHOLD:g}: the minima are raised by "
             "0.014, 0.009, 0.005 per (rad/s)^2 above 20"
         )
-    out.insert(
-        1,
-        _rated(
-            "dutch-roll",
-            "zeta_d wn_d",
-            zw,
-            "rad/s",
-            level,
-            reqs["zeta_wn"],
-            note,
-            {lv: f">= {minima[lv]:.3g}" for lv in (1, 2, 3)},
-        ),
-    )
-    return out
+    return [
+        rate("zeta_d", dr.zeta, "-", _level(dr.zeta, rz), rz),
+        rate("zeta_d wn_d", zw, "rad/s", level, reqs["zeta_wn"], note, texts),
+        rate("wn_d", dr.wn, "rad/s", _level(dr.wn, reqs["wn"]), reqs["wn"]),
+    ]
 
 
 def assess_modes(m: dict, nalpha: float, category: str = "B", klass: str = "III") -> list[Assessment]:
@@ -766,52 +617,43 @@ def assess_modes(m: dict, nalpha: float, category: str = "B", klass: str = "III"
     klass = aircraft_class(klass)
     lon, lat = m["longitudinal"], m["lateral"]
     R = requirements(category, klass)
-    out = _short_period(lon["short-period"], nalpha, category, klass)
-    out.append(_phugoid(lon["phugoid"], category, klass))
+    out = [*_short_period(lon["short-period"], nalpha, category, klass), _phugoid(lon["phugoid"], category, klass)]
     if lat.get("dutch-roll") is not None:
         out += _dutch_roll(lat["dutch-roll"], category, klass)
-    rs = lat.get("roll-spiral")
-    if rs is not None:
-        zw = rs.zeta * rs.wn
-        req = R["roll-spiral"]
+    if (rs := lat.get("roll-spiral")) is not None:
+        zw, req = rs.zeta * rs.wn, R["roll-spiral"]
         note, levels = "roll and spiral roots merged into an oscillation", None
         if not req.levels:  # Category A
             note += ": clause 3.3.1.4 permits no coupled roll-spiral mode in Category A"
             levels = {lv: "not permitted" for lv in (1, 2, 3)}
-        out.append(
-            _rated(
-                "roll-spiral", "zeta_RS wn_RS", zw, "rad/s", level_roll_spiral(zw, category, klass), req, note, levels
+        out.append(_rated("roll-spiral", "zeta_RS wn_RS", zw, "rad/s", _level(zw, req), req, note, levels))
+    if (roll := lat.get("roll")) is not None:
+        if (lam := max(z.real for z in roll.eigenvalues)) >= 0:
+            t2 = math.log(2) / lam if lam > 0 else math.inf
+            note = (
+                f"divergent: the roll root is {lam:+.3g} 1/s (bank and roll rate double in {t2:.3g} s); "
+                f"clause 3.3.1.2 limits the time constant of a converging roll (Level 3: tau_R <= "
+                f"{R['roll'].levels[3][1]:g} s) and allows no divergence"
             )
-        )
-    roll = lat.get("roll")
-    if roll is not None and (lam := max(z.real for z in roll.eigenvalues)) >= 0:
-        t2 = math.log(2) / lam if lam > 0 else math.inf
-        note = (
-            f"divergent: the roll root is {lam:+.3g} 1/s (bank and roll rate double in {t2:.3g} s); "
-            f"clause 3.3.1.2 limits the time constant of a converging roll (Level 3: tau_R <= "
-            f"{R['roll'].levels[3][1]:g} s) and allows no divergence"
-        )
-        out.append(_rated("roll", "T2 (divergent)", t2, "s", FAILS, R["roll"], note))
-    elif roll is not None and roll.tau is None and roll.zeta is not None and roll.zeta * roll.wn > 0:
-        # a closed loop's filter root merged with the roll root (flightdyn.augmentation.closed_loop_modes)
-        tau = 1.0 / (roll.zeta * roll.wn)
-        note = "roll root merged with a closed loop's filter root into an oscillation: rated on the time "
-        note += "constant of its envelope, 1/(zeta wn)"
-        out.append(_rated("roll", "tau_R (envelope)", tau, "s", level_roll(tau, category, klass), R["roll"], note))
-    elif roll is not None:
-        out.append(_rated("roll", "tau_R", roll.tau, "s", level_roll(roll.tau, category, klass), R["roll"]))
-    sp_mode = lat.get("spiral")
-    if sp_mode is not None:
-        r = R["spiral"]
-        if sp_mode.t_double is not None:
-            out.append(
-                _rated("spiral", "T2", sp_mode.t_double, "s", level_spiral(sp_mode.t_double, category, klass), r)
+            quantity, value, level = "T2 (divergent)", t2, FAILS
+        elif roll.tau is None and roll.zeta is not None and roll.zeta * roll.wn > 0:
+            # a closed loop's filter root merged with the roll root (flightdyn.augmentation.closed_loop_modes)
+            quantity, value = "tau_R (envelope)", 1.0 / (roll.zeta * roll.wn)
+            level = _level(value, R["roll"])
+            note = (
+                "roll root merged with a closed loop's filter root into an oscillation: rated on the time "
+                "constant of its envelope, 1/(zeta wn)"
             )
         else:
-            # a stable spiral: T2 infinite, Level 1
-            half = f", halving in {sp_mode.t_half:.3g} s" if sp_mode.t_half else ""
+            quantity, value, level, note = "tau_R", roll.tau, _level(roll.tau, R["roll"]), ""
+        out.append(_rated("roll", quantity, value, "s", level, R["roll"], note))
+    if (spiral := lat.get("spiral")) is not None:
+        if spiral.t_double is not None:
+            out.append(_rated("spiral", "T2", spiral.t_double, "s", _level(spiral.t_double, R["spiral"]), R["spiral"]))
+        else:  # a stable spiral: T2 infinite, Level 1
+            half = f", halving in {spiral.t_half:.3g} s" if spiral.t_half else ""
             note = f"stable: the bank angle converges{half}, so it never doubles"
-            out.append(_rated("spiral", "T2", math.inf, "s", 1, r, note))
+            out.append(_rated("spiral", "T2", math.inf, "s", 1, R["spiral"], note))
     return out
 
 
@@ -858,9 +700,8 @@ def assess(ac: AircraftData, category: str = "B", klass: str | None = None) -> l
     -------
     list of Assessment
         Short-period damping, CAP (and frequency floor where there is one), phugoid, Dutch-roll
-        ``zeta``, ``zeta wn`` and ``wn``, roll time constant (or coupled roll-spiral) and spiral.  A
-        short period or Dutch roll split into real roots gets an entry saying how it is rated
-        (:data:`FAILS` if a root diverges).
+        ``zeta``, ``zeta wn`` and ``wn``, roll time constant (or coupled roll-spiral) and spiral; a
+        short period or Dutch roll split into real roots says how it is rated.
     """
     if klass is None:
         klass = aircraft_class(getattr(ac, "aircraft_class", ""))

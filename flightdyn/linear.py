@@ -36,18 +36,10 @@ from .aircraft import AircraftData
 from .derivatives import dimensional_derivatives, stability_inertia
 
 __all__ = [
-    "LONGITUDINAL_STATES",
-    "LONGITUDINAL_INPUTS",
-    "LATERAL_STATES",
-    "LATERAL_INPUTS",
-    "STATE_UNITS",
-    "longitudinal_descriptor",
-    "lateral_descriptor",
-    "longitudinal_matrices",
-    "lateral_matrices",
-    "longitudinal",
+    "LONGITUDINAL_STATES", "LONGITUDINAL_INPUTS", "LATERAL_STATES", "LATERAL_INPUTS", "STATE_UNITS",
+    "longitudinal_descriptor", "lateral_descriptor", "longitudinal_matrices", "lateral_matrices", "longitudinal",
     "lateral",
-]
+]  # fmt: skip
 
 LONGITUDINAL_STATES = ("u", "alpha", "q", "theta")
 LONGITUDINAL_INPUTS = ("de", "ih")

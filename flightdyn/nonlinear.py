@@ -1,19 +1,15 @@
 """The nonlinear six-degree-of-freedom equations of motion: trimmed, integrated and linearised.
 
-A rigid airplane over a flat, non-rotating earth with uniform gravity, in still air of constant
-density (or, with ``density="isa"``, the standard atmosphere's density at each height).  The
-equations of motion are :mod:`flightdyn.rigidbody`'s; the aerodynamic model
-(:mod:`flightdyn.aerodynamics`) is the coefficient form (default) or the dimensional derivatives
-about the data's steady state (``aerodynamics="derivatives"``).  The :math:`\\dot\\alpha` terms
-are solved exactly, with no filter or lag.
+A rigid airplane over a flat, non-rotating earth with uniform gravity, in still air of constant density (or,
+with ``density="isa"``, the standard atmosphere's density at each height).  The equations of motion are
+:mod:`flightdyn.rigidbody`'s; the aerodynamic model (:mod:`flightdyn.aerodynamics`) is the coefficient form
+(default) or the dimensional derivatives about the data's steady state (``aerodynamics="derivatives"``).  The
+:math:`\\dot\\alpha` terms are solved exactly.
 
-Axes
-----
-Body axes are the stability axes of the trim: x along the steady velocity, :math:`\\alpha_1` below
-the reference line of :math:`C_{L_0}, C_{m_0}`; :math:`\\alpha, \\beta` are measured from them
-(zero at trim).  Inertias are :func:`flightdyn.derivatives.stability_inertia`'s.  Linearised about
-the trim (:meth:`NonlinearModel.linearize`), the model is :mod:`flightdyn.linear`'s for
-``trim.data_at_trim``.
+Body axes are the stability axes of the trim: x along the steady velocity, :math:`\\alpha_1` below the reference
+line of :math:`C_{L_0}, C_{m_0}`; :math:`\\alpha, \\beta` are measured from them (zero at trim).  Inertias are
+:func:`flightdyn.derivatives.stability_inertia`'s.  Linearised about the trim (:meth:`NonlinearModel.linearize`),
+the model is :mod:`flightdyn.linear`'s for ``trim.data_at_trim``.
 """
 
 from __future__ import annotations
@@ -30,46 +26,16 @@ from .aerodynamics import DENSITIES, MODELS
 from .aircraft import Aircraft
 from .derivatives import stability_inertia
 from .equilibrium import SURFACES, TrimError, TrimPoint
-from .linear import (
-    LATERAL_INPUTS,
-    LATERAL_STATES,
-    LONGITUDINAL_INPUTS,
-    LONGITUDINAL_STATES,
-)
+from .linear import LATERAL_INPUTS, LATERAL_STATES, LONGITUDINAL_INPUTS, LONGITUDINAL_STATES
 from .rigidbody import STATES, RigidBody, earth_velocity
 
 __all__ = [
-    "STATES",
-    "STATE_UNITS",
-    "CONTROLS",
-    "PERTURBATIONS",
-    "NonlinearModel",
-    "Simulation",
-    "Release",
-    "simulate",
-    "jacobian",
-    "mode_initial_state",
-    "linear_release",
-    "release",
-    "to_perturbations",
-    "from_perturbations",
+    "STATES", "STATE_UNITS", "CONTROLS", "PERTURBATIONS", "NonlinearModel", "Simulation", "Release", "simulate",
+    "jacobian", "mode_initial_state", "linear_release", "release", "to_perturbations", "from_perturbations",
     "states_from_perturbations",
-]
+]  # fmt: skip
 
-STATE_UNITS = {
-    "u": "m/s",
-    "v": "m/s",
-    "w": "m/s",
-    "p": "rad/s",
-    "q": "rad/s",
-    "r": "rad/s",
-    "phi": "rad",
-    "theta": "rad",
-    "psi": "rad",
-    "north": "m",
-    "east": "m",
-    "h": "m",
-}
+STATE_UNITS = dict(zip(STATES, ["m/s"] * 3 + ["rad/s"] * 3 + ["rad"] * 3 + ["m"] * 3))
 #: Control increments from trim a ``controls`` function may return (rad; CTx dimensionless; N, an
 #: added yawing moment, N m).
 CONTROLS = ("de", "ih", "da", "dr", "CTx", "N")
@@ -90,18 +56,17 @@ class NonlinearModel:
     surface : {"de", "ih"}
         The surface that trims in pitch (the other stays at 0).
     speed : float, optional
-        Trim speed, m/s (default: the data's ``V``, or the ``trim_point``'s), at the data's altitude,
-        weight and density; coefficient aerodynamics only.
+        Trim speed, m/s (default: the data's ``V``, or the ``trim_point``'s), at the data's altitude, weight and
+        density; coefficient aerodynamics only.
     density : {"constant", "isa"}
-        The data's density everywhere, or the standard atmosphere's at each height (coefficient
-        aerodynamics only; :func:`flightdyn.aerodynamics.coefficient_model`).  The trim is the same.
+        The data's density everywhere, or the standard atmosphere's at each height (coefficient aerodynamics
+        only; :func:`flightdyn.aerodynamics.coefficient_model`).  The trim is the same.
 
     Attributes
     ----------
     trim : flightdyn.equilibrium.TrimPoint
-        Steady straight flight at ``speed`` and the data's flight-path angle, wings level: angle of
-        attack, trimming surface and thrust from :func:`scipy.optimize.root` (``residual`` is what
-        is left); :func:`flightdyn.equilibrium.trim` with the same surface agrees.  With
+        Steady straight flight at ``speed`` and the data's flight-path angle, wings level: angle of attack,
+        trimming surface and thrust from :func:`scipy.optimize.root` (``residual`` is what is left).  With
         ``aerodynamics="derivatives"``, the data's own steady state (``surface`` is not used).
     U1 : float
         Trim speed, m/s: the trim's (``speed``, the ``trim_point``'s, or the data's ``V``).
@@ -117,8 +82,8 @@ class NonlinearModel:
     Raises
     ------
     ValueError
-        For an unknown ``aerodynamics``, ``density`` or ``surface``, ``density="isa"`` or a
-        ``speed`` with derivative aerodynamics, or a ``speed`` that is not the ``trim_point``'s.
+        For an unknown ``aerodynamics``, ``density`` or ``surface``, ``density="isa"`` or a ``speed`` with
+        derivative aerodynamics, or a ``speed`` that is not the ``trim_point``'s.
     flightdyn.equilibrium.TrimError
         If the root-finder finds no steady flight.
     """
@@ -133,10 +98,9 @@ class NonlinearModel:
         speed: float | None = None,
         density: str = "constant",
     ):
-        if aerodynamics not in MODELS:
-            raise ValueError(f"aerodynamics must be one of {', '.join(MODELS)}, not {aerodynamics!r}")
-        if density not in DENSITIES:
-            raise ValueError(f"density must be one of {', '.join(DENSITIES)}, not {density!r}")
+        for what, value, allowed in (("aerodynamics", aerodynamics, MODELS), ("density", density, DENSITIES)):
+            if value not in allowed:
+                raise ValueError(f"{what} must be one of {', '.join(allowed)}, not {value!r}")
         if density != "constant" and aerodynamics != "coefficients":
             raise ValueError("a varying density needs aerodynamics='coefficients'")
         if surface not in SURFACES:
@@ -185,8 +149,8 @@ class NonlinearModel:
             :math:`= \\bar q S(C_{T_x} + C_{T_{x_u}}\\hat u)`; derivative aerodynamics: it adds
             :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})` to the force :math:`X`).
         N : float
-            A yawing moment added to the aerodynamic one, N m, positive nose right
-            (e.g. :func:`flightdyn.equilibrium.asymmetric_yawing_moment`).
+            A yawing moment added to the aerodynamic one, N m, positive nose right (e.g.
+            :func:`flightdyn.equilibrium.asymmetric_yawing_moment`).
 
         Returns
         -------
@@ -206,17 +170,11 @@ class NonlinearModel:
 
         ``controls(t)``, if given, returns increments from trim keyed by :data:`CONTROLS`.
         """
-        tr = self.trim
-        de, ih, da, dr, ctx, n = tr.de, tr.ih, 0.0, 0.0, self._CTx, 0.0
-        if controls is not None:
-            c = controls(t)
-            de += c.get("de", 0.0)
-            ih += c.get("ih", 0.0)
-            da += c.get("da", 0.0)
-            dr += c.get("dr", 0.0)
-            ctx += c.get("CTx", 0.0)
-            n = c.get("N", 0.0)
-        return self.accelerations(x, de, ih, da, dr, ctx, n)[0]
+        at_trim = (self.trim.de, self.trim.ih, 0.0, 0.0, self._CTx)
+        if controls is None:
+            return self.accelerations(x, *at_trim, 0.0)[0]
+        c = controls(t)
+        return self.accelerations(x, *(s + c.get(k, 0.0) for s, k in zip(at_trim, CONTROLS)), c.get("N", 0.0))[0]
 
     # -- the linearisation -----------------------------------------------
     def _perturbation_rates(self, z, c) -> np.ndarray:
@@ -233,23 +191,20 @@ class NonlinearModel:
     def jacobians(self, step: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
         """Central-difference Jacobians of the perturbation rates at trim.
 
-        Returns ``(J_x, J_u)``: 9 x 9 in the states of :data:`PERTURBATIONS`
-        and 9 x 4 in the controls ``de, ih, da, dr``.  Steps: ``step * U1``
-        for ``u``, ``step`` (rad, rad/s) for the others.
+        Returns ``(J_x, J_u)``: 9 x 9 in the states of :data:`PERTURBATIONS` and 9 x 4 in the controls
+        ``de, ih, da, dr``.  Steps: ``step * U1`` for ``u``, ``step`` (rad, rad/s) for the others.
         """
+        rates = self._perturbation_rates
         h = np.array([step * self.U1] + [step] * 8)
         Jx, Ju = np.empty((9, 9)), np.empty((9, 4))
-        zero_c = np.zeros(4)
         for j in range(9):
             dz = np.zeros(9)
             dz[j] = h[j]
-            Jx[:, j] = (self._perturbation_rates(dz, zero_c) - self._perturbation_rates(-dz, zero_c)) / (2 * h[j])
+            Jx[:, j] = (rates(dz, np.zeros(4)) - rates(-dz, np.zeros(4))) / (2 * h[j])
         for j in range(4):
             dc = np.zeros(4)
             dc[j] = step
-            Ju[:, j] = (self._perturbation_rates(np.zeros(9), dc) - self._perturbation_rates(np.zeros(9), -dc)) / (
-                2 * step
-            )
+            Ju[:, j] = (rates(np.zeros(9), dc) - rates(np.zeros(9), -dc)) / (2 * step)
         return Jx, Ju
 
     def linearize(self, step: float = 1e-6, heading: bool = False) -> dict:
@@ -260,17 +215,16 @@ class NonlinearModel:
         step : float
             Step of the central differences, relative for ``u`` (see :meth:`jacobians`).
         heading : bool
-            Include the heading ψ as a fifth lateral state, as
-            ``flightdyn.lateral(ac, heading=True)``.
+            Include the heading ψ as a fifth lateral state, as ``flightdyn.lateral(ac, heading=True)``.
 
         Returns
         -------
         dict
             ``{"longitudinal": StateSpace, "lateral": StateSpace}`` with the signals of
             :func:`flightdyn.longitudinal <flightdyn.linear.longitudinal>` and
-            :func:`flightdyn.lateral <flightdyn.linear.lateral>`: states ``u, alpha, q, theta``,
-            inputs ``de, ih``; states ``beta, p, r, phi`` [``psi``], inputs ``da, dr``.  The
-            coupling blocks are left out (:func:`jacobian` returns them).
+            :func:`flightdyn.lateral <flightdyn.linear.lateral>`: states ``u, alpha, q, theta``, inputs ``de, ih``;
+            states ``beta, p, r, phi`` [``psi``], inputs ``da, dr``.  The coupling blocks are left out
+            (:func:`jacobian` returns them).
 
         Examples
         --------
@@ -283,24 +237,28 @@ class NonlinearModel:
         from .linear import _ss
 
         Jx, Ju = self.jacobians(step)
-        lon, lat = [0, 1, 2, 3], [4, 5, 6, 7, 8][: 5 if heading else 4]
+        sets = (
+            ("longitudinal", [0, 1, 2, 3], [0, 1], LONGITUDINAL_STATES, LONGITUDINAL_INPUTS),
+            ("lateral", [4, 5, 6, 7, 8][: 5 if heading else 4], [2, 3], LATERAL_STATES, LATERAL_INPUTS),
+        )
         return {
-            "longitudinal": _ss(
-                Jx[np.ix_(lon, lon)], Ju[np.ix_(lon, [0, 1])], LONGITUDINAL_STATES, LONGITUDINAL_INPUTS, "longitudinal"
-            ),
-            "lateral": _ss(
-                Jx[np.ix_(lat, lat)], Ju[np.ix_(lat, [2, 3])], LATERAL_STATES[: len(lat)], LATERAL_INPUTS, "lateral"
-            ),
+            name: _ss(Jx[np.ix_(rows, rows)], Ju[np.ix_(rows, cols)], states[: len(rows)], inputs, name)
+            for name, rows, cols, states, inputs in sets
         }
+
+
+def _level_state(speed: float, ac: Aircraft) -> np.ndarray:
+    """The state of wings-level flight at ``speed`` on the data's flight path and altitude."""
+    x = np.zeros(12)
+    x[0], x[7], x[11] = speed, ac.gamma, ac.h
+    return x
 
 
 def _data_trim(model: NonlinearModel) -> TrimPoint:
     """The data's own steady state, as a TrimPoint."""
     ac = model.data
     q = ac.qbar
-    x = np.zeros(12)
-    x[0], x[7], x[11] = ac.V, ac.gamma, ac.h
-    f = model.accelerations(x, 0.0, 0.0, 0.0, 0.0, ac.CTx1)[0]
+    f = model.accelerations(_level_state(ac.V, ac), 0.0, 0.0, 0.0, 0.0, ac.CTx1)[0]
     return TrimPoint(
         aircraft=ac.name,
         surface="de",
@@ -323,38 +281,34 @@ def _solve_trim(model: NonlinearModel, surface: str, speed: float) -> TrimPoint:
     """Find alpha, the trimming surface and thrust for steady straight flight at ``speed``, gamma."""
     ac = model.data
     gamma = ac.gamma
-    x = np.zeros(12)
-    x[0], x[7], x[11] = speed, gamma, ac.h
+    x = _level_state(speed, ac)
     by_elevator = surface == "de"
 
     def settings(z):
         alpha1, pitch, ctx = z
         return alpha1, (pitch if by_elevator else 0.0), (0.0 if by_elevator else pitch), ctx
 
-    def residual(z):
-        alpha1, de, ih, ctx = settings(z)
+    def rates(alpha1, de, ih, ctx):
         model._set_alpha(alpha1)
-        f = model.accelerations(x, de, ih, 0.0, 0.0, ctx)[0]
+        return model.accelerations(x, de, ih, 0.0, 0.0, ctx)[0]
+
+    def residual(z):
+        f = rates(*settings(z))
         return [f[0] / model.g, f[2] / model.g, f[4] * ac.cbar / model.g]
 
     # initial guess: lift = weight on the data's lift slope, no surface, thrust = drag
     q = 0.5 * model.rho * speed**2
     cl = ac.m * ac.g * math.cos(gamma) / (q * ac.S)
     alpha0 = ac.alpha + (cl - ac.CL1) / ac.CLalpha
-    sol = root(
-        residual,
-        [alpha0, 0.0, ac.CD1 + math.sin(gamma) * ac.m * ac.g / (q * ac.S)],
-        method="hybr",
-        options={"xtol": 1e-13},
-    )
+    guess = [alpha0, 0.0, ac.CD1 + math.sin(gamma) * ac.m * ac.g / (q * ac.S)]
+    sol = root(residual, guess, method="hybr", options={"xtol": 1e-13})
     # judged by the residual, not sol.success (hybr may report no progress at round-off)
     if not np.all(np.isfinite(sol.x)) or max(abs(r) for r in residual(sol.x)) > 1e-10:
         raise TrimError(
             f"no steady straight flight found for {ac.name} at {speed:.1f} m/s with {surface} trimming ({sol.message})"
         )
     alpha1, de, ih, ctx = (float(z) for z in settings(sol.x))
-    model._set_alpha(alpha1)
-    f = model.accelerations(x, de, ih, 0.0, 0.0, ctx)[0]
+    f = rates(alpha1, de, ih, ctx)
     uhat = (speed - ac.V) / ac.V
     CL = ac.CL0 + ac.CLalpha * alpha1 + ac.CLde * de + ac.CLih * ih + ac.CLu * uhat
     CD = ac.CD0 + ac.CDalpha * alpha1 + ac.CDde * de + ac.CDih * ih + ac.CDu * uhat
@@ -399,10 +353,7 @@ class Simulation:
     nfev: int = 0
 
     def __getitem__(self, name: str) -> np.ndarray:
-        """A state by name (:data:`~flightdyn.rigidbody.STATES`).
-
-        For the linear model's states use :meth:`perturbations`.
-        """
+        """A state by name (:data:`~flightdyn.rigidbody.STATES`); the linear model's are :meth:`perturbations`."""
         return self.x[STATES.index(name)]
 
     def perturbations(self) -> dict[str, np.ndarray]:
@@ -413,9 +364,8 @@ class Simulation:
 def to_perturbations(model: NonlinearModel, x) -> dict[str, np.ndarray]:
     """The states of the linear model for nonlinear states ``x``.
 
-    ``u`` is :math:`V - U_1`, ``alpha`` = :math:`\\arctan(w/u)` and ``beta`` = :math:`\\arcsin(v/V)`
-    from the trim stability axes, ``theta`` the change from the trim's pitch attitude;
-    ``p, q, r, phi, psi`` as they are.
+    ``u`` is :math:`V - U_1`, ``alpha`` = :math:`\\arctan(w/u)` and ``beta`` = :math:`\\arcsin(v/V)` from the trim
+    stability axes, ``theta`` the change from the trim's pitch attitude; ``p, q, r, phi, psi`` as they are.
 
     Parameters
     ----------
@@ -431,17 +381,14 @@ def to_perturbations(model: NonlinearModel, x) -> dict[str, np.ndarray]:
     x = np.asarray(x, dtype=float)
     u, v, w = x[0], x[1], x[2]
     V = np.sqrt(u * u + v * v + w * w)
-    return {
-        "u": V - model.U1,
-        "alpha": np.arctan2(w, u),
-        "q": x[4],
-        "theta": x[7] - model.trim.state[7],
-        "beta": np.arcsin(v / V),
-        "p": x[3],
-        "r": x[5],
-        "phi": x[6],
-        "psi": x[8],
-    }
+    lon = {"u": V - model.U1, "alpha": np.arctan2(w, u), "q": x[4], "theta": x[7] - model.trim.state[7]}
+    return {**lon, "beta": np.arcsin(v / V), "p": x[3], "r": x[5], "phi": x[6], "psi": x[8]}
+
+
+def _check_perturbations(pert) -> None:
+    unknown = set(pert) - set(PERTURBATIONS)
+    if unknown:
+        raise KeyError(f"unknown perturbation(s) {sorted(unknown)}; expected {PERTURBATIONS}")
 
 
 def from_perturbations(model: NonlinearModel, **pert: float) -> np.ndarray:
@@ -463,9 +410,7 @@ def from_perturbations(model: NonlinearModel, **pert: float) -> np.ndarray:
     KeyError
         For a name not in :data:`PERTURBATIONS`.
     """
-    unknown = set(pert) - set(PERTURBATIONS)
-    if unknown:
-        raise KeyError(f"unknown perturbation(s) {sorted(unknown)}; expected {PERTURBATIONS}")
+    _check_perturbations(pert)
     g = {k: float(pert.get(k, 0.0)) for k in PERTURBATIONS}
     V = model.U1 + g["u"]
     x = np.array(model.trim.state, dtype=float)
@@ -480,8 +425,8 @@ def from_perturbations(model: NonlinearModel, **pert: float) -> np.ndarray:
 def states_from_perturbations(model: NonlinearModel, t, pert: Mapping[str, np.ndarray]) -> np.ndarray:
     """Full 12-state histories from histories of perturbations, e.g. a linear response.
 
-    Each sample is mapped with :func:`from_perturbations`; the position is the trapezoidal integral
-    over ``t`` of the velocity in earth axes, from the trim state's.
+    Each sample is mapped with :func:`from_perturbations`; the position is the trapezoidal integral over ``t``
+    of the velocity in earth axes, from the trim state's.
 
     Parameters
     ----------
@@ -526,8 +471,7 @@ def simulate(
     ----------
     model : NonlinearModel
     x0 : array_like
-        Initial state (12, SI); e.g. ``model.trim.state`` or
-        :func:`from_perturbations`.
+        Initial state (12, SI); e.g. ``model.trim.state`` or :func:`from_perturbations`.
     t_end : float
         Final time, s (the start is 0).
     t_eval : array_like, optional
@@ -535,8 +479,8 @@ def simulate(
     controls : callable, optional
         ``controls(t) -> {"de": ..., ...}``: increments from trim (:data:`CONTROLS`).
     method, rtol, atol, max_step
-        Passed to :func:`~scipy.integrate.solve_ivp`.  Default ``atol``: 1e-9 of the trim speed
-        for velocities, 1e-11 for rates and angles, 1e-6 m for positions.
+        Passed to :func:`~scipy.integrate.solve_ivp`.  Default ``atol``: 1e-9 of the trim speed for
+        velocities, 1e-11 for rates and angles, 1e-6 m for positions.
 
     Returns
     -------
@@ -550,16 +494,8 @@ def simulate(
     if atol is None:
         atol = np.array([1e-9 * model.U1] * 3 + [1e-11] * 6 + [1e-6] * 3)
     fun = model.rhs if controls is None else (lambda t, x: model.rhs(t, x, controls))
-    sol = solve_ivp(
-        fun,
-        (0.0, float(t_end)),
-        np.asarray(x0, dtype=float),
-        method=method,
-        t_eval=t_eval,
-        rtol=rtol,
-        atol=atol,
-        max_step=max_step,
-    )
+    options = dict(method=method, t_eval=t_eval, rtol=rtol, atol=atol, max_step=max_step)
+    sol = solve_ivp(fun, (0.0, float(t_end)), np.asarray(x0, dtype=float), **options)
     if sol.status < 0:
         raise RuntimeError(f"integration failed: {sol.message}")
     return Simulation(t=sol.t, x=sol.y, model=model, nfev=int(sol.nfev))
@@ -568,14 +504,14 @@ def simulate(
 def jacobian(model: NonlinearModel, step: float = 1e-6) -> dict[str, np.ndarray]:
     """The state Jacobian at trim as arrays, with the blocks that couple the two sets.
 
-    States ``[u, alpha, q, theta]`` and ``[beta, p, r, phi]`` (:func:`to_perturbations`); ``step``
-    as :meth:`NonlinearModel.linearize`.
+    States ``[u, alpha, q, theta]`` and ``[beta, p, r, phi]`` (:func:`to_perturbations`); ``step`` as
+    :meth:`NonlinearModel.linearize`.
 
     Returns
     -------
     dict
-        ``"longitudinal"`` and ``"lateral"`` (4 x 4), and ``"coupling"``: the 8 x 8 matrix of all
-        perturbations but the heading.
+        ``"longitudinal"`` and ``"lateral"`` (4 x 4), and ``"coupling"``: the 8 x 8 matrix of all perturbations
+        but the heading.
     """
     J = model.jacobians(step)[0][:8, :8]
     return {"longitudinal": J[:4, :4], "lateral": J[4:, 4:], "coupling": J}
@@ -603,8 +539,8 @@ def mode_initial_state(model: NonlinearModel, mode, amplitude: float) -> np.ndar
 def linear_release(model: NonlinearModel, t, **pert: float) -> dict[str, np.ndarray]:
     """The linear model's free response from a disturbed trim (:func:`control.initial_response`).
 
-    :func:`flightdyn.linear.longitudinal` and :func:`flightdyn.linear.lateral` (``heading=True``)
-    of ``trim.data_at_trim``; a set whose initial state is zero stays zero.
+    :func:`flightdyn.linear.longitudinal` and :func:`flightdyn.linear.lateral` (``heading=True``) of
+    ``trim.data_at_trim``; a set whose initial state is zero stays zero.
 
     Parameters
     ----------
@@ -612,8 +548,7 @@ def linear_release(model: NonlinearModel, t, **pert: float) -> dict[str, np.ndar
     t : array_like
         Times, s.
     **pert : float
-        The initial perturbations, any of :data:`PERTURBATIONS` (SI); the
-        others are zero.
+        The initial perturbations, any of :data:`PERTURBATIONS` (SI); the others are zero.
 
     Returns
     -------
@@ -629,15 +564,10 @@ def linear_release(model: NonlinearModel, t, **pert: float) -> dict[str, np.ndar
 
     from .linear import lateral, longitudinal
 
-    unknown = set(pert) - set(PERTURBATIONS)
-    if unknown:
-        raise KeyError(f"unknown perturbation(s) {sorted(unknown)}; expected {PERTURBATIONS}")
+    _check_perturbations(pert)
     t = np.asarray(t, dtype=float)
     out = {}
-    for states, system in (
-        (LONGITUDINAL_STATES, longitudinal),
-        (LATERAL_STATES, lambda a: lateral(a, heading=True)),
-    ):
+    for states, system in ((LONGITUDINAL_STATES, longitudinal), (LATERAL_STATES, lambda a: lateral(a, heading=True))):
         x0 = np.array([float(pert.get(s, 0.0)) for s in states])
         if np.any(x0):
             z = np.asarray(control.initial_response(system(model.trim.data_at_trim), T=t, X0=x0).states)
@@ -676,8 +606,8 @@ class Release:
 def release(model: NonlinearModel, t, **pert: float) -> Release:
     """Release the airplane from trim with the given perturbations; fly both models.
 
-    :func:`simulate` (default tolerances) from :func:`from_perturbations` of ``pert``, and
-    :func:`linear_release`; controls stay at trim.
+    :func:`simulate` (default tolerances) from :func:`from_perturbations` of ``pert``, and :func:`linear_release`;
+    controls stay at trim.
 
     Parameters
     ----------

@@ -28,29 +28,10 @@ from .modes import MODES, Mode, modes
 from .notation import TEXT
 
 __all__ = [
-    "PEAK_ATTITUDE_DEG",
-    "VIEWER_RATE",
-    "GHOST",
-    "TWIN",
-    "Recording",
-    "RECORDINGS",
-    "NAMES",
-    "MODE_RECORDINGS",
-    "RESPONSES",
-    "Motion",
-    "Body",
-    "Plot",
-    "Scene",
-    "motion",
-    "scene",
-    "comparison_scene",
-    "comparison_positions",
-    "magnification",
-    "magnification_text",
-    "mode_summary",
-    "find_mode",
-    "playback_samples",
-]
+    "PEAK_ATTITUDE_DEG", "VIEWER_RATE", "GHOST", "TWIN", "Recording", "RECORDINGS", "NAMES", "MODE_RECORDINGS",
+    "RESPONSES", "Motion", "Body", "Plot", "Scene", "motion", "scene", "comparison_scene", "comparison_positions",
+    "magnification", "magnification_text", "mode_summary", "find_mode", "playback_samples",
+]  # fmt: skip
 
 #: The largest attitude angle (the magnitude of φ, θ or ψ) reached in a mode recording, deg.
 PEAK_ATTITUDE_DEG = 10.0
@@ -69,10 +50,8 @@ class Recording:
     title : str
     kind : str
         ``"mode"`` or ``"response"`` (another registry may have its own kinds).
-    duration : float
-        Simulated time, s.
-    speedup : float
-        Playback speed: seconds of simulated time per second of viewing.
+    duration, speedup : float
+        Simulated time, s; playback speed, seconds of simulated time per second of viewing.
     mode : str
         For a mode recording: the key of :data:`flightdyn.modes.MODES`.
     control : tuple
@@ -106,9 +85,7 @@ def _speed_text(speedup: float) -> str:
     return "played in real time" if speedup == 1 else f"played {speedup:g}× faster than real time"
 
 
-# --------------------------------------------------------------------------
-# Linear motions: a mode or a control response
-# --------------------------------------------------------------------------
+# ---- Linear motions: a mode or a control response ----
 @dataclass(frozen=True)
 class Motion:
     """One simulated motion of the linear model: what a mode or response recording shows.
@@ -124,9 +101,8 @@ class Motion:
     t : numpy.ndarray
         Simulated time, s, from 0.
     states : dict
-        The model's states over ``t`` in SI units (rad, rad/s, m/s): ``u,
-        alpha, q, theta`` for the longitudinal motions, ``beta, p, r, phi,
-        psi`` for the lateral ones.
+        The model's states over ``t`` in SI units (rad, rad/s, m/s): ``u, alpha, q, theta`` for the
+        longitudinal motions, ``beta, p, r, phi, psi`` for the lateral ones.
     inputs : dict
         Control deflections over ``t``, rad (empty for the modes).
     x0 : dict
@@ -162,10 +138,8 @@ class Motion:
     def euler(self) -> np.ndarray:
         """Euler angles ``(ψ, θ1 + θ, φ)`` over ``t``, rad, shape ``(n, 3)``: body (stability) axes
         to earth axes, yaw-pitch-roll order; a state the model lacks is zero."""
-        zero = np.zeros_like(self.t)
-        return np.column_stack(
-            [self.states.get("psi", zero), self.theta1 + self.states.get("theta", zero), self.states.get("phi", zero)]
-        )
+        psi, theta, phi = (self.states.get(s, np.zeros_like(self.t)) for s in ("psi", "theta", "phi"))
+        return np.column_stack([psi, self.theta1 + theta, phi])
 
     def quaternions(self) -> np.ndarray:
         """Attitude quaternions ``(x, y, z, w)``, body (stability) axes to earth axes."""
@@ -176,9 +150,7 @@ class Motion:
 
 def mode_summary(mode: Mode) -> str:
     """The mode's figures in one line of text, three significant digits (e.g. ``"ωn 1.14 rad/s, ζ 0.468, T 6.2 s"``)."""
-    parts = []
-    if mode.wn is not None:
-        parts += [f"ωn {mode.wn:.3g} rad/s", f"ζ {mode.zeta:.3g}", f"T {mode.period:.3g} s"]
+    parts = [f"ωn {mode.wn:.3g} rad/s", f"ζ {mode.zeta:.3g}", f"T {mode.period:.3g} s"] if mode.wn is not None else []
     for label, value in (("τ", mode.tau), ("t½", mode.t_half), ("t2", mode.t_double)):
         if value is not None:
             parts.append(f"{label} {value:.3g} s")
@@ -224,6 +196,10 @@ def _offsets(ac: Aircraft, t: np.ndarray, states: dict, longitudinal_motion: boo
 def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> Motion:
     """Simulate one mode or response recording's motion with the linear models.
 
+    A mode starts at ``x0 = k Re(v)``, ``v`` the eigenvector normalised to the mode's reference
+    state, the heading at 0.  The models are :func:`flightdyn.linear.longitudinal` and
+    :func:`flightdyn.linear.lateral` with ``heading=True``.
+
     Parameters
     ----------
     ac : Aircraft
@@ -231,8 +207,7 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
     name : str
         A mode (:data:`MODE_RECORDINGS`) or a control response (:data:`RESPONSES`).
     peak_deg : float, optional
-        For a mode, the largest attitude angle (the magnitude of φ, θ or ψ) reached
-        over the recording, deg.
+        For a mode, the largest attitude angle (the magnitude of φ, θ or ψ) reached over the recording, deg.
 
     Returns
     -------
@@ -241,14 +216,7 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
     Raises
     ------
     ValueError
-        If ``name`` is not a linear motion of the registry, or the aircraft
-        has no such mode.
-
-    Notes
-    -----
-    A mode starts at ``x0 = k Re(v)``, ``v`` the eigenvector normalised to the mode's reference
-    state, the heading at 0.  The models are :func:`flightdyn.linear.longitudinal` and
-    :func:`flightdyn.linear.lateral` with ``heading=True``.
+        If ``name`` is not a linear motion of the registry, or the aircraft has no such mode.
     """
     import control
 
@@ -260,10 +228,9 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
     sys = longitudinal(ac) if is_long else lateral(ac, heading=True)
     states = list(LONGITUDINAL_STATES if is_long else LATERAL_STATES)
     attitude = [i for i, s in enumerate(states) if s in ("phi", "theta", "psi")]
-    inputs: dict[str, np.ndarray] = {}
-    mode = None
+    closing = f"{duration:g} s of flight, {rec.playing}; the plots are in true seconds."
     if rec.kind == "mode":
-        mode = find_mode(ac, rec.mode)
+        mode, inputs = find_mode(ac, rec.mode), {}
         start = mode.initial_state(1.0)
         unit = np.array([start.get(s, 0.0) for s in states])
         first = control.initial_response(sys, T=t, X0=unit).states
@@ -279,44 +246,26 @@ def motion(ac: Aircraft, name: str, *, peak_deg: float = PEAK_ATTITUDE_DEG) -> M
             f"Starts on the real part of the eigenvector normalised to {ref} = 1, scaled by "
             f"{math.degrees(scale):.3g}° so that the largest attitude angle reached is {peak_deg:g}°; "
             f"{ref}(0) = {math.degrees(x0[states.index(mode.reference)]):.3g}°. The other states keep their "
-            "true amplitude ratios and phases.\n\n"
-            f"{duration:g} s of flight, {rec.playing}; the plots are in true seconds."
+            f"true amplitude ratios and phases.\n\n{closing}"
         )
     else:
         inp, amp_deg, shape, start_s, width = rec.control
         u_all = np.zeros((len(sys.input_labels), n))
         k = sys.input_labels.index(inp)
         u_all[k] = _input_signal(t, shape, math.radians(amp_deg), start_s, width)
-        x0 = np.zeros(len(states))
+        x0, scale, mode = np.zeros(len(states)), 1.0, None
         x = control.forced_response(sys, T=t, U=u_all, X0=x0).states
-        inputs[inp] = u_all[k]
-        scale = 1.0
+        inputs = {inp: u_all[k]}
         title = f"{rec.title}: {rec.control_text[0]} ({rec.playing})"
-        description = (
-            f"## {rec.title}\n\nFrom trim, {rec.control_text[1]}. "
-            f"{duration:g} s of flight, {rec.playing}; the plots are in true seconds."
-        )
-    state_histories = {s: np.asarray(x[i]) for i, s in enumerate(states)}
+        description = f"## {rec.title}\n\nFrom trim, {rec.control_text[1]}. {closing}"
+    histories = {s: np.asarray(x[i]) for i, s in enumerate(states)}
+    x0_by_state, offsets = {s: float(x0[i]) for i, s in enumerate(states)}, _offsets(ac, t, histories, is_long)
     return Motion(
-        name=name,
-        title=title,
-        description=description,
-        t=t,
-        states=state_histories,
-        inputs=inputs,
-        x0={s: float(x0[i]) for i, s in enumerate(states)},
-        speedup=speedup,
-        scale=scale,
-        theta1=ac.theta1,
-        alpha1=ac.alpha,
-        offsets=_offsets(ac, t, state_histories, is_long),
-        mode=mode,
+        name, title, description, t, histories, inputs, x0_by_state, speedup, scale, ac.theta1, ac.alpha, offsets, mode
     )
 
 
-# --------------------------------------------------------------------------
-# Scenes
-# --------------------------------------------------------------------------
+# ---- Scenes ----
 @dataclass(frozen=True)
 class Body:
     """One airplane of a scene.
@@ -393,10 +342,8 @@ class Scene:
         """Centre and size of the region the airplanes fly through (for the camera), m."""
         everywhere = np.concatenate([b.position for b in self.bodies])
         low, high = everywhere.min(axis=0), everywhere.max(axis=0)
-        size = 0.35 * float(np.linalg.norm(high - low)) + 0.6 * max(
-            fuselage_length(self.bodies[0].aircraft), self.bodies[0].aircraft.b
-        )
-        return 0.5 * (low + high), size
+        first = self.bodies[0].aircraft
+        return 0.5 * (low + high), 0.35 * float(np.linalg.norm(high - low)) + 0.6 * max(fuselage_length(first), first.b)
 
     def frame_of_largest_excursion(self) -> int:
         """Index of the sample the still picture shows: that nearest :attr:`still_time` if set.
@@ -416,21 +363,12 @@ class Scene:
         return int(np.argmax(score))
 
 
-_COLOURS = {
-    "phi": (230, 80, 60),
-    "theta": (60, 160, 80),
-    "psi": (60, 110, 230),
-    "p": (230, 80, 60),
-    "q": (60, 160, 80),
-    "r": (60, 110, 230),
-    "alpha": (60, 160, 80),
-    "beta": (200, 120, 30),
-    "u": (140, 70, 190),
-    "de": (60, 160, 80),
-    "da": (230, 80, 60),
-    "dr": (60, 110, 230),
-    "h": (140, 70, 190),
-    "y": (200, 120, 30),
+_COLOURS = {  # roll red, pitch green, yaw blue
+    **dict.fromkeys(("phi", "p", "da"), (230, 80, 60)),
+    **dict.fromkeys(("theta", "q", "alpha", "de"), (60, 160, 80)),
+    **dict.fromkeys(("psi", "r", "dr"), (60, 110, 230)),
+    **dict.fromkeys(("beta", "y"), (200, 120, 30)),
+    **dict.fromkeys(("u", "h"), (140, 70, 190)),
 }
 _VIEWS = {  # key -> (title, unit factor, state names)
     "attitude": ("Attitude φ, θ, ψ (deg)", math.degrees(1), ("phi", "theta", "psi")),
@@ -468,20 +406,13 @@ def _motion_scene(ac: Aircraft, rec: Recording) -> Scene:
     off = m.offsets
     k = magnification(float(np.max(np.abs(off))), fuselage_length(ac))
     zero = np.zeros_like(m.t)
-    twin = Body(
-        "steady",
-        np.column_stack([zero, np.full_like(m.t, m.theta1), zero]),
-        np.zeros((len(m.t), 3)),
-        "twin",
-        ac,
-        trail=False,
-    )
+    twin_euler = np.column_stack([zero, np.full_like(m.t, m.theta1), zero])
+    twin = Body("steady", twin_euler, np.zeros((len(m.t), 3)), "twin", ac, trail=False)
     plane = Body("aircraft", m.euler(), k * off, "solid", ac)
     values = dict(m.states) | dict(m.inputs)
     plots = []
     for key, (title, factor, names) in _VIEWS.items():
-        present = [s for s in names if s in values]
-        if present:
+        if present := [s for s in names if s in values]:
             plots.append(Plot(key, title, tuple((s, TEXT[s], factor * values[s], _COLOURS[s]) for s in present)))
     if "theta" in m.states:
         plots.append(Plot("path", "Height change Δh (m, true size)", (("h", "Δh", -off[:, 2], _COLOURS["h"]),)))
@@ -494,18 +425,9 @@ def _motion_scene(ac: Aircraft, rec: Recording) -> Scene:
         f"(along it, sideways and in height) magnified {magnification_text(k)}, so that the change of flight "
         "path shows; the trail is the path of its nose and wing tips."
     )
+    bodies, trail_band, steady = (twin, plane), 1.0 * m.speedup, (0.0, m.theta1, 0.0)
     return Scene(
-        name=rec.name,
-        title=m.title,
-        description=description,
-        t=m.t,
-        speedup=m.speedup,
-        bodies=(twin, plane),
-        plots=tuple(plots),
-        trail_band=1.0 * m.speedup,
-        steady=(0.0, m.theta1, 0.0),
-        magnified=k,
-        still_time=rec.still_time,
+        rec.name, m.title, description, m.t, m.speedup, bodies, tuple(plots), trail_band, steady, k, rec.still_time
     )
 
 
@@ -564,20 +486,19 @@ def comparison_scene(
     t : array_like
         Times, s, from 0, uniformly spaced.
     histories : dict
-        Label -> ``(12, len(t))`` states in the order of :data:`flightdyn.rigidbody.STATES`.
-        The first airplane is drawn in its own colours, the others in :data:`GHOST`.
+        Label -> ``(12, len(t))`` states in the order of :data:`flightdyn.rigidbody.STATES`; the
+        first airplane is drawn in its own colours, the others in :data:`GHOST`.
     name, title, description : str
     speedup : float
-        Playback speed; every k-th sample is kept, k = ``speedup / VIEWER_RATE / Δt`` rounded
-        (at least 1), and the last one.
+        Playback speed: every k-th sample and the last are kept, k = ``speedup / VIEWER_RATE / Δt``
+        rounded (at least 1).
     follow : str, optional
         The label the frame follows (:func:`comparison_positions`); default ``"linear"`` if
         present, else the first label.
     aircraft : dict, optional
         Label -> the data set drawn for that airplane (default ``ac`` for all).
     stations : dict, optional
-        Label -> a fixed offset (north, east, down), m, added to where the
-        airplane is drawn (to set two airplanes side by side).
+        Label -> a fixed offset (north, east, down), m, added to where the airplane is drawn.
     series : tuple
         The time plots: ``(key, title, state row, factor)``.
     steady : tuple
@@ -602,69 +523,33 @@ def comparison_scene(
             raise ValueError(f"history '{k}' has shape {x.shape}; expected (12, {len(t)})")
     idx = playback_samples(t, speedup)
     positions = comparison_positions(hist, follow)
-    aircraft = dict(aircraft or {})
-    stations = dict(stations or {})
+    aircraft, stations = dict(aircraft or {}), dict(stations or {})
     bodies = []
     for i, label in enumerate(labels):
         x = hist[label][:, idx]
         pos = positions[label][idx] + np.asarray(stations.get(label, (0.0, 0.0, 0.0)), float)
-        bodies.append(
-            Body(
-                label, np.column_stack([x[8], x[7], x[6]]), pos, "solid" if i == 0 else "ghost", aircraft.get(label, ac)
-            )
-        )
+        style = "solid" if i == 0 else "ghost"
+        bodies.append(Body(label, np.column_stack([x[8], x[7], x[6]]), pos, style, aircraft.get(label, ac)))
+    colours = {label: PAIR_COLOURS[i % len(PAIR_COLOURS)] for i, label in enumerate(labels)}
     plots = tuple(
-        Plot(
-            var,
-            heading,
-            tuple(
-                (label, label, factor * hist[label][row, idx], PAIR_COLOURS[i % len(PAIR_COLOURS)])
-                for i, label in enumerate(labels)
-            ),
-        )
+        Plot(var, heading, tuple((label, label, factor * hist[label][row, idx], colours[label]) for label in labels))
         for var, heading, row, factor in series
     )
     if title is None:
         title = " and ".join(labels) + f" ({_speed_text(speedup)})"
-    return Scene(
-        name=name,
-        title=title,
-        description=description,
-        t=t[idx],
-        speedup=speedup,
-        bodies=tuple(bodies),
-        plots=plots,
-        trail_band=2.5 * speedup,
-        steady=tuple(steady),
-    )
+    return Scene(name, title, description, t[idx], speedup, tuple(bodies), plots, 2.5 * speedup, tuple(steady))
 
 
-# --------------------------------------------------------------------------
-# The registry
-# --------------------------------------------------------------------------
+# ---- The registry ----
 def _mode(name: str, duration: float, speedup: float, still_time: float | None = None) -> Recording:
     return Recording(
-        name,
-        MODES[name].title,
-        "mode",
-        duration,
-        speedup,
-        mode=name,
-        build=_motion_scene,
-        still_time=still_time,
+        name, MODES[name].title, "mode", duration, speedup, mode=name, build=_motion_scene, still_time=still_time
     )
 
 
 def _response(name, title, duration, speedup, control, short, words) -> Recording:
     return Recording(
-        name,
-        title,
-        "response",
-        duration,
-        speedup,
-        control=control,
-        control_text=(short, words),
-        build=_motion_scene,
+        name, title, "response", duration, speedup, control=control, control_text=(short, words), build=_motion_scene
     )
 
 

@@ -1,8 +1,7 @@
 """Parameter sweeps: the natural modes of many variations of one airplane at once.
 
-:func:`sweep` evaluates the formulas of :mod:`flightdyn.derivatives` and
-:mod:`flightdyn.linear` on arrays of cases and names the roots with the rules of
-:mod:`flightdyn.modes`.
+:func:`sweep` evaluates the formulas of :mod:`flightdyn.derivatives` and :mod:`flightdyn.linear` on
+arrays of cases and names the roots with the rules of :mod:`flightdyn.modes`.
 
 Examples
 --------
@@ -37,15 +36,9 @@ from .linear import LATERAL_STATES, LONGITUDINAL_STATES, lateral_descriptor, lon
 from .modes import _FIGURES, MODES, Identification, Mode, _named, figures, identify
 
 __all__ = [
-    "PSEUDO_KEYS",
-    "MODE_NAMES",
-    "ModeSweep",
-    "SweepResult",
-    "BatchAircraft",
-    "batch_aircraft",
-    "static_margin",
+    "PSEUDO_KEYS", "MODE_NAMES", "ModeSweep", "SweepResult", "BatchAircraft", "batch_aircraft", "static_margin",
     "sweep",
-]
+]  # fmt: skip
 
 #: Mode names reported by :func:`sweep`: those of :data:`flightdyn.modes.MODES`
 #: (``"roll-spiral"`` present only where the roll and spiral roots form a complex pair).
@@ -53,9 +46,7 @@ MODE_NAMES = tuple(MODES)
 
 #: Keywords of :func:`sweep` that are not data keys, with what they set.
 PSEUDO_KEYS: Mapping[str, str] = MappingProxyType(
-    {
-        "static_margin": "Cmalpha = -CLalpha * static_margin (fraction of cbar; positive = stable)",
-    }
+    {"static_margin": "Cmalpha = -CLalpha * static_margin (fraction of cbar; positive = stable)"}
 )
 
 
@@ -94,18 +85,6 @@ class BatchAircraft(AircraftData[np.ndarray]):
         return ac.replace(**{k: float(v[index]) for k, v in self.values.items() if v[index] != getattr(ac, k)})
 
 
-def _check(values: Mapping[str, np.ndarray]) -> None:
-    """The checks of :meth:`~flightdyn.aircraft.Aircraft.replace`, on every case at once."""
-    for fld, bad, expected in physical_violations(values):
-        n = int(np.count_nonzero(bad))
-        first = tuple(np.argwhere(np.broadcast_to(bad, np.shape(bad)))[0].tolist()) if np.ndim(bad) else ()
-        key = fld.partition(".")[2]
-        shown = ""
-        if key in values:
-            shown = f" ({key} = {float(np.broadcast_to(values[key], np.shape(bad))[first]):g})"
-        raise ValueError(f"sweep: {fld}: {expected}; {n} case(s) fail, the first at index {first}{shown}")
-
-
 def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
     """Broadcast changes to the data of ``ac`` into a :class:`BatchAircraft`.
 
@@ -126,8 +105,8 @@ def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
     KeyError
         For an unknown key.
     ValueError
-        If a case fails the checks of :meth:`~flightdyn.aircraft.Aircraft.replace`,
-        or if ``static_margin`` and ``Cmalpha`` are both given.
+        If a case fails the checks of :meth:`~flightdyn.aircraft.Aircraft.replace`, or if ``static_margin``
+        and ``Cmalpha`` are both given.
     """
     changes = dict(changes)
     sm = changes.pop("static_margin", None)
@@ -144,7 +123,12 @@ def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
     values = {k: np.broadcast_to(np.asarray(arrays.get(k, v), dtype=float), shape) for k, v in base.items()}
     if sm is not None:
         values["Cmalpha"] = np.broadcast_to(-values["CLalpha"] * arrays["static_margin"], shape)
-    _check(values)
+    for fld, bad, expected in physical_violations(values):  # the checks of Aircraft.replace, on every case
+        n = int(np.count_nonzero(bad))
+        first = tuple(np.argwhere(np.broadcast_to(bad, np.shape(bad)))[0].tolist()) if np.ndim(bad) else ()
+        key = fld.partition(".")[2]
+        shown = f" ({key} = {float(np.broadcast_to(values[key], np.shape(bad))[first]):g})" if key in values else ""
+        raise ValueError(f"sweep: {fld}: {expected}; {n} case(s) fail, the first at index {first}{shown}")
     return BatchAircraft(shape=tuple(shape), axes=ac.axes, **values)
 
 
@@ -152,8 +136,8 @@ def batch_aircraft(ac: Aircraft, **changes) -> BatchAircraft:
 class ModeSweep:
     """One mode over all cases of a sweep (SI: rad/s and s).
 
-    Arrays have the shape of the sweep; NaN where a figure does not apply
-    (``None`` in :class:`~flightdyn.modes.Mode`) or the mode is absent (``kind == ""``).
+    Arrays have the shape of the sweep; NaN where a figure does not apply (``None`` in
+    :class:`~flightdyn.modes.Mode`) or the mode is absent (``kind == ""``).
 
     Attributes
     ----------
@@ -197,15 +181,13 @@ class SweepResult:
     parameters : Mapping[str, numpy.ndarray]
         The changes as given (pseudo-keys included), broadcast to ``shape``.
     modes : Mapping[str, ModeSweep]
-        One entry per name of :data:`MODE_NAMES`; also reached as
-        ``result["short-period"]``.
+        One entry per name of :data:`MODE_NAMES`; also ``result["short-period"]``.
     eigenvalues : Mapping[str, numpy.ndarray]
-        ``"longitudinal"`` and ``"lateral"``: all four roots of each case,
-        shape ``shape + (4,)``; longitudinal: short-period roots first, then
-        the phugoid's; lateral: in order of decreasing magnitude.
+        ``"longitudinal"`` and ``"lateral"``: all four roots of each case, shape ``shape + (4,)``;
+        longitudinal: short-period roots first, then the phugoid's; lateral: by decreasing magnitude.
     A : Mapping[str, numpy.ndarray]
-        The state matrices, shape ``shape + (4, 4)`` (states as in
-        :mod:`flightdyn.linear`, without the heading).
+        The state matrices, shape ``shape + (4, 4)`` (states as in :mod:`flightdyn.linear`, without
+        the heading).
     identification : Mapping[str, Identification]
         ``"longitudinal"`` and ``"lateral"``: the named roots of the flattened stack.
     """
@@ -231,29 +213,23 @@ class SweepResult:
         index : int or tuple of int
             A flat index, or an index into ``shape``.
         shapes : collection of str, optional
-            The modes whose eigenvector shape to compute; all by default.  The others have an
-            empty ``shape`` and ``reference``.
+            The modes whose eigenvector shape to compute; all by default.  The others have an empty
+            ``shape`` and ``reference``.
 
         Returns
         -------
         dict
-            ``{"longitudinal": {...}, "lateral": {...}}`` of :class:`~flightdyn.modes.Mode`,
-            named by the sweep's identification.
+            ``{"longitudinal": {...}, "lateral": {...}}`` of :class:`~flightdyn.modes.Mode`, named by the
+            sweep's identification.
         """
         i = int(np.ravel_multi_index(index, self.shape)) if isinstance(index, tuple) else int(index)
+
+        def at(d):
+            return {k: v[i] for k, v in d.items()}
+
         out = {}
         for group, (states, kinds, members, vals, vecs, reps, figs) in self._cases.items():
-            found = _named(
-                group,
-                {k: v[i] for k, v in kinds.items()},
-                {k: v[i] for k, v in members.items()},
-                vals[i],
-                vecs[i],
-                states,
-                {k: v[i] for k, v in reps.items()},
-                {k: v[i] for k, v in figs.items()},
-                shapes=shapes,
-            )
+            found = _named(group, at(kinds), at(members), vals[i], vecs[i], states, at(reps), at(figs), shapes=shapes)
             if group == "lateral" and found.get("roll-spiral") is None:
                 found.pop("roll-spiral", None)
             out[group] = found
@@ -273,32 +249,14 @@ class SweepResult:
             kinds = {k: v.tolist() for k, v in ident.kinds.items()}
             members = {k: [[j for j in row if j >= 0] for row in v.tolist()] for k, v in ident.groups.items()}
             reps = {k: self.modes[k].eigenvalue.reshape(-1).tolist() for k in kinds}
-            figs = {
-                k: [
-                    dict(zip(_FIGURES, row))
-                    for row in zip(
-                        *([_figure(x) for x in getattr(self.modes[k], f).reshape(-1).tolist()] for f in _FIGURES)
-                    )
-                ]
+            # NaN: the figure does not apply
+            columns = {
+                k: [[None if x != x else x for x in getattr(self.modes[k], f).reshape(-1).tolist()] for f in _FIGURES]
                 for k in kinds
             }
+            figs = {k: [dict(zip(_FIGURES, row)) for row in zip(*cols)] for k, cols in columns.items()}
             out[group] = (states, kinds, members, vals.tolist(), vecs, reps, figs)
         return out
-
-
-def _figure(x: float) -> float | None:
-    return None if x != x else x  # NaN: the figure does not apply
-
-
-def _mode_sweep(name: str, ident, shape) -> ModeSweep:
-    lam = ident.representative(name)
-    figs = figures(lam)
-    return ModeSweep(
-        name=name,
-        eigenvalue=lam.reshape(shape),
-        kind=ident.kinds[name].reshape(shape),
-        **{k: v.reshape(shape) for k, v in figs.items()},
-    )
 
 
 def sweep(ac: Aircraft, **changes) -> SweepResult:
@@ -309,11 +267,9 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
     ac : Aircraft
         The base airplane.
     **changes : array_like
-        Data keys of ``ac`` (``Cmalpha=np.linspace(-1.5, -0.3, 1000)``,
-        ``qbar=...``), in SI units as for :meth:`~flightdyn.aircraft.Aircraft.replace`,
-        or pseudo-keys (:data:`PSEUDO_KEYS`): ``static_margin=`` sets
-        :math:`C_{m_\\alpha} = -C_{L_\\alpha}\\,\\mathrm{SM}`.  All broadcast
-        together; scalars are allowed.
+        Data keys of ``ac`` (``Cmalpha=np.linspace(-1.5, -0.3, 1000)``, ``qbar=...``), in SI units as for
+        :meth:`~flightdyn.aircraft.Aircraft.replace`, or pseudo-keys (:data:`PSEUDO_KEYS`); all broadcast
+        together, scalars allowed.
 
     Returns
     -------
@@ -326,13 +282,10 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
 
     Notes
     -----
-    Case ``i`` gives the same modes as
-    ``flightdyn.modes.modes(ac.replace(**{k: v[i] ...}))``.  A change touches
-    only its own key: changing ``qbar`` does not re-trim the airplane (``CL1``
-    stays), and ``cg`` is not used by the linear model.  To move the centre of
-    gravity pass :func:`flightdyn.equilibrium.cg_transfer`'s (or
-    :func:`flightdyn.equilibrium.loading`'s) changes; ``static_margin`` or
-    ``Cmalpha`` change the pitch stiffness alone.
+    Case ``i`` gives the same modes as ``flightdyn.modes.modes(ac.replace(**{k: v[i] ...}))``.  A
+    change touches only its own key: changing ``qbar`` does not re-trim the airplane (``CL1`` stays),
+    and ``cg`` is not used by the linear model; to move the centre of gravity pass
+    :func:`flightdyn.equilibrium.cg_transfer`'s (or :func:`flightdyn.equilibrium.loading`'s) changes.
     """
     batch = batch_aircraft(ac, **changes)
     shape = batch.shape
@@ -342,7 +295,12 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
     U1 = np.broadcast_to(np.asarray(batch.V, dtype=float), shape).reshape(-1)
     lon = identify("longitudinal", A_lon, U1=U1)
     lat = identify("lateral", A_lat)
-    modes = {name: _mode_sweep(name, lon if MODES[name].group == "longitudinal" else lat, shape) for name in MODE_NAMES}
+    modes = {}
+    for name in MODE_NAMES:
+        ident = lon if MODES[name].group == "longitudinal" else lat
+        lam = ident.representative(name)
+        figs = {k: v.reshape(shape) for k, v in figures(lam).items()}
+        modes[name] = ModeSweep(name=name, eigenvalue=lam.reshape(shape), kind=ident.kinds[name].reshape(shape), **figs)
     rows = np.arange(len(U1))[:, None]
     lon_vals = np.concatenate([lon.eigenvalues[rows, lon.groups[k]] for k in ("short-period", "phugoid")], -1)
     lat_vals = np.take_along_axis(lat.eigenvalues, np.argsort(-np.abs(lat.eigenvalues), -1, kind="stable"), -1)
@@ -350,7 +308,7 @@ def sweep(ac: Aircraft, **changes) -> SweepResult:
     return SweepResult(
         shape=shape,
         parameters=MappingProxyType(params),
-        modes=MappingProxyType({k: modes[k] for k in MODE_NAMES}),
+        modes=MappingProxyType(modes),
         eigenvalues=MappingProxyType(
             {"longitudinal": lon_vals.reshape(shape + (4,)), "lateral": lat_vals.reshape(shape + (4,))}
         ),

@@ -18,20 +18,9 @@ from .derivatives import dimensional_derivatives, primed_derivatives
 from .linear import lateral
 
 __all__ = [
-    "PAIRS",
-    "Factors",
-    "system",
-    "factors",
-    "theta_zeros",
-    "u_zeros",
-    "alpha_zeros",
-    "hdot_zeros",
-    "phi_zeros",
-    "beta_zeros",
-    "r_zeros",
-    "APPROXIMATIONS",
-    "approximate_zeros",
-]
+    "PAIRS", "Factors", "system", "factors", "theta_zeros", "u_zeros", "alpha_zeros", "hdot_zeros", "phi_zeros",
+    "beta_zeros", "r_zeros", "APPROXIMATIONS", "approximate_zeros",
+]  # fmt: skip
 
 #: The transfer functions: key -> (group, output, input, description).  ``h/de`` is ``hdot/de``
 #: divided by ``s``.

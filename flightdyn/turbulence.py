@@ -1,19 +1,19 @@
 """Atmospheric turbulence: Dryden gusts, the airplane's response to them, and a discrete gust.
 
-Gust inputs, in stability axes, enter through the derivatives as a motion of the airplane of the
-opposite sign: ``ug`` (m/s, forward), ``vg`` (m/s, right), ``wg`` (m/s, down) and ``pg`` (rad/s).
-Not modelled: :math:`\\dot\\alpha_g`, the gust's travel from wing to tail, ``qg`` and ``rg``.
+Gust inputs, in stability axes, enter through the derivatives as a motion of the airplane of the opposite
+sign: ``ug`` (m/s, forward), ``vg`` (m/s, right), ``wg`` (m/s, down) and ``pg`` (rad/s).  Not modelled:
+:math:`\\dot\\alpha_g`, the gust's travel from wing to tail, ``qg`` and ``rg``.
 
-The spectra are MIL-F-8785C's Dryden forms (3.7.2.2), one-sided in ω (rad/s), with its scale
-lengths (MIL-HDBK-1797 writes the v and w spectra with 2L and half the lengths).  The forming
-filters are driven by unit-intensity white noise, :math:`E[n(t)n(t+\\tau)] = \\delta(\\tau)`.
-Accelerations are specific-force increments from trim, g, in stability axes: ``nz`` up, ``ny``
-right (``with_accelerations``).
+The spectra are MIL-F-8785C's Dryden forms (3.7.2.2), one-sided in ω (rad/s), with its scale lengths
+(MIL-HDBK-1797 writes the v and w spectra with 2L and half the lengths).  The forming filters are driven
+by unit-intensity white noise, :math:`E[n(t)n(t+\\tau)] = \\delta(\\tau)`.  Accelerations are
+specific-force increments from trim, g, in stability axes: ``nz`` up, ``ny`` right (``with_accelerations``).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import control
@@ -23,38 +23,12 @@ from .aircraft import Aircraft
 from .linear import LATERAL_STATES, LONGITUDINAL_STATES, lateral, lateral_descriptor, longitudinal_descriptor
 
 __all__ = [
-    "INTENSITIES",
-    "GUSTS",
-    "WIND_AT_20FT_KT",
-    "POE_ALTITUDES_FT",
-    "POE_SIGMA_FTS",
-    "LOW_ALTITUDE_FT",
-    "HIGH_ALTITUDE_FT",
-    "DEFAULT_APPROACH_HEIGHT_FT",
-    "Dryden",
-    "TurbulenceError",
-    "dryden",
-    "gust_columns",
-    "with_gusts",
-    "with_accelerations",
-    "ACCELERATIONS",
-    "OUTPUTS",
-    "gust_model",
-    "select_outputs",
-    "subsystem",
-    "turbulence_model",
-    "covariance",
-    "rms",
-    "rms_by_spectrum",
-    "sampling_error",
-    "simulate",
-    "psd",
-    "frequency_response",
-    "one_minus_cosine",
-    "gust_load",
-    "pratt_walker",
-    "PRATT_WALKER_UDE_FTS",
-]
+    "INTENSITIES", "GUSTS", "WIND_AT_20FT_KT", "POE_ALTITUDES_FT", "POE_SIGMA_FTS", "LOW_ALTITUDE_FT",
+    "HIGH_ALTITUDE_FT", "DEFAULT_APPROACH_HEIGHT_FT", "Dryden", "TurbulenceError", "dryden", "gust_columns",
+    "with_gusts", "with_accelerations", "ACCELERATIONS", "OUTPUTS", "gust_model", "select_outputs", "subsystem",
+    "turbulence_model", "covariance", "rms", "rms_by_spectrum", "sampling_error", "simulate", "psd",
+    "frequency_response", "one_minus_cosine", "gust_load", "pratt_walker", "PRATT_WALKER_UDE_FTS",
+]  # fmt: skip
 
 FT = 0.3048
 KT = 1852.0 / 3600.0
@@ -104,6 +78,11 @@ class TurbulenceError(ValueError):
     """A turbulence request the model cannot meet (an unstable airplane, a missing station)."""
 
 
+def _ss(A, B, C, D, states, inputs, outputs, name):
+    """``control.ss`` with its labels and name."""
+    return control.ss(A, B, C, D, states=list(states), inputs=list(inputs), outputs=list(outputs), name=name)
+
+
 @dataclass(frozen=True)
 class Dryden:
     """The Dryden turbulence of MIL-F-8785C at one height, speed and intensity.
@@ -112,12 +91,8 @@ class Dryden:
     ----------
     intensity : str
         ``"light"``, ``"moderate"`` or ``"severe"``.
-    height : float
-        Height above ground, m.
-    speed : float
-        True airspeed, m/s.
-    span : float
-        Wing span, m (for the roll gust).
+    height, speed, span : float
+        Height above ground, m; true airspeed, m/s; wing span, m (for the roll gust).
     L_u, L_v, L_w : float
         Scale lengths, m (MIL-F-8785C's convention).
     sigma_u, sigma_v, sigma_w : float
@@ -159,24 +134,17 @@ class Dryden:
 
         ``gust`` is one of :data:`GUSTS`; ``omega`` in rad/s.  Its integral over ω > 0 is the variance.
         """
-        w = np.asarray(omega, dtype=float)
-        U = self.speed
+        w, U = np.asarray(omega, dtype=float), self.speed
         if gust == "ug":
-            L = self.L_u
-            return self.sigma_u**2 * 2.0 * L / (math.pi * U) / (1.0 + (L * w / U) ** 2)
+            return self.sigma_u**2 * 2.0 * self.L_u / (math.pi * U) / (1.0 + (self.L_u * w / U) ** 2)
         if gust in ("vg", "wg"):
             L, s = (self.L_v, self.sigma_v) if gust == "vg" else (self.L_w, self.sigma_w)
             x = (L * w / U) ** 2
             return s**2 * L / (math.pi * U) * (1.0 + 3.0 * x) / (1.0 + x) ** 2
         if gust == "pg":
             Lw, b = self.L_w, self.span
-            return (
-                self.sigma_w**2
-                / (U * Lw)
-                * 0.8
-                * (math.pi * Lw / (4.0 * b)) ** (1.0 / 3.0)
-                / (1.0 + (4.0 * b * w / (math.pi * U)) ** 2)
-            )
+            k = (math.pi * Lw / (4.0 * b)) ** (1.0 / 3.0)
+            return self.sigma_w**2 / (U * Lw) * 0.8 * k / (1.0 + (4.0 * b * w / (math.pi * U)) ** 2)
         raise ValueError(f"unknown gust '{gust}': expected one of {', '.join(GUSTS)}")
 
     def filters(self):
@@ -186,9 +154,7 @@ class Dryden:
         ``ug, vg, wg`` (m/s) and ``pg`` (rad/s), each with the PSD :math:`|H|^2/\\pi` = :meth:`spectrum`.
         """
         U = self.speed
-        A = np.zeros((6, 6))
-        B = np.zeros((6, 4))
-        C = np.zeros((4, 6))
+        A, B, C = np.zeros((6, 6)), np.zeros((6, 4)), np.zeros((4, 6))
         # u: one state
         tu = self.L_u / U
         A[0, 0], B[0, 0], C[0, 0] = -1.0 / tu, 1.0 / tu, self.sigma_u * math.sqrt(2.0 * tu)
@@ -200,23 +166,12 @@ class Dryden:
             B[row + 1, 1 + k] = 1.0
             C[1 + k, row : row + 2] = [gain / T**2, gain * math.sqrt(3.0) / T]
         # p: one state
-        tp = 4.0 * self.span / (math.pi * U)
-        gp = (
-            self.sigma_w
-            * math.sqrt(0.8 * math.pi / (U * self.L_w))
-            * (math.pi * self.L_w / (4.0 * self.span)) ** (1.0 / 6.0)
-        )
+        Lw, b = self.L_w, self.span
+        tp = 4.0 * b / (math.pi * U)
+        gp = self.sigma_w * math.sqrt(0.8 * math.pi / (U * Lw)) * (math.pi * Lw / (4.0 * b)) ** (1.0 / 6.0)
         A[5, 5], B[5, 3], C[3, 5] = -1.0 / tp, 1.0 / tp, gp
-        return control.ss(
-            A,
-            B,
-            C,
-            np.zeros((4, 4)),
-            states=["dryden:u", "dryden:v1", "dryden:v2", "dryden:w1", "dryden:w2", "dryden:p"],
-            inputs=["white_u", "white_v", "white_w", "white_p"],
-            outputs=list(GUSTS),
-            name="dryden",
-        )
+        states = [f"dryden:{s}" for s in ("u", "v1", "v2", "w1", "w2", "p")]
+        return _ss(A, B, C, np.zeros((4, 4)), states, [f"white_{g}" for g in "uvwp"], GUSTS, "dryden")
 
 
 def _poe_sigma(intensity: str, h_ft: float) -> float:
@@ -250,8 +205,6 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
     UserWarning
         When the default approach height replaces the data's altitude.
     """
-    import warnings
-
     if intensity not in INTENSITIES:
         raise ValueError(f"unknown intensity '{intensity}': expected one of {', '.join(INTENSITIES)}")
     if height is None:
@@ -277,10 +230,8 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
     if h_ft <= LOW_ALTITUDE_FT:
         d = 0.177 + 0.000823 * h_ft
         Lu = Lv = h_ft / d**1.2
-        Lw = h_ft
         su = sv = low_sw / d**0.4
-        sw = low_sw
-        regime = "low altitude"
+        Lw, sw, regime = h_ft, low_sw, "low altitude"
     elif h_ft >= HIGH_ALTITUDE_FT:
         Lu = Lv = Lw = HIGH_ALTITUDE_SCALE_FT
         su = sv = sw = _poe_sigma(intensity, h_ft)
@@ -290,24 +241,10 @@ def dryden(ac: Aircraft, intensity: str = "moderate", height: float | None = Non
         Lu = Lv = Lw = LOW_ALTITUDE_FT + f * (HIGH_ALTITUDE_SCALE_FT - LOW_ALTITUDE_FT)
         su = sv = sw = low_sw + f * (_poe_sigma(intensity, HIGH_ALTITUDE_FT) - low_sw)  # at 1000 ft σ_u = σ_w
         regime = "interpolated"
-    return Dryden(
-        intensity=intensity,
-        height=h,
-        speed=float(ac.V),
-        span=float(ac.b),
-        L_u=Lu * FT,
-        L_v=Lv * FT,
-        L_w=Lw * FT,
-        sigma_u=su * FT,
-        sigma_v=sv * FT,
-        sigma_w=sw * FT,
-        regime=regime,
-    )
+    return Dryden(intensity, h, float(ac.V), float(ac.b), Lu * FT, Lv * FT, Lw * FT, su * FT, sv * FT, sw * FT, regime)
 
 
-# --------------------------------------------------------------------------
-# The airplane with gust inputs
-# --------------------------------------------------------------------------
+# ---- The airplane with gust inputs ----
 def gust_columns(ac: Aircraft) -> dict[str, tuple[tuple[str, ...], np.ndarray]]:
     """The gust columns of the input matrix, in the airplane's own states.
 
@@ -338,8 +275,7 @@ def with_gusts(sys, ac: Aircraft):
     Returns
     -------
     control.StateSpace
-        ``sys`` with the inputs ``ug, wg`` (if it has the longitudinal states)
-        and ``vg, pg`` (if lateral) appended.
+        ``sys`` with the inputs ``ug, wg`` (if it has the longitudinal states) and ``vg, pg`` (if lateral) appended.
 
     Raises
     ------
@@ -349,25 +285,16 @@ def with_gusts(sys, ac: Aircraft):
     labels = list(sys.state_labels)
     cols, names = [], []
     for group, (states, G) in gust_columns(ac).items():
-        if not all(s in labels for s in states):
-            continue
-        block = np.zeros((sys.nstates, 2))
-        block[[labels.index(s) for s in states]] = G
-        cols.append(block)
-        names += ["ug", "wg"] if group == "longitudinal" else ["vg", "pg"]
+        if all(s in labels for s in states):
+            block = np.zeros((sys.nstates, 2))
+            block[[labels.index(s) for s in states]] = G
+            cols.append(block)
+            names += ["ug", "wg"] if group == "longitudinal" else ["vg", "pg"]
     if not cols:
         raise TurbulenceError("the system has neither the longitudinal nor the lateral states of the airplane")
     Bg = np.hstack(cols)
-    return control.ss(
-        sys.A,
-        np.hstack([sys.B, Bg]),
-        sys.C,
-        np.hstack([sys.D, np.zeros((sys.noutputs, Bg.shape[1]))]),
-        states=labels,
-        inputs=[*sys.input_labels, *names],
-        outputs=list(sys.output_labels),
-        name=sys.name,
-    )
+    B, D = np.hstack([sys.B, Bg]), np.hstack([sys.D, np.zeros((sys.noutputs, Bg.shape[1]))])
+    return _ss(sys.A, B, sys.C, D, labels, [*sys.input_labels, *names], sys.output_labels, sys.name)
 
 
 #: The acceleration outputs, g: normal (up) and lateral (right) at the centre of gravity and the
@@ -411,14 +338,11 @@ def with_accelerations(sys, ac: Aircraft):
     """
     labels = list(sys.state_labels)
     A, B = np.asarray(sys.A), np.asarray(sys.B)
-    U, g, th = ac.V, ac.g, ac.theta1
-    stations = _stations(ac)
+    U, g, th, stations = ac.V, ac.g, ac.theta1, _stations(ac)
     rows_c, rows_d, names = [], [], []
 
     def unit(s):
-        e = np.zeros(sys.nstates)
-        e[labels.index(s)] = 1.0
-        return e
+        return np.eye(sys.nstates)[labels.index(s)]
 
     if all(s in labels for s in LONGITUDINAL_STATES):
         ia, iq = labels.index("alpha"), labels.index("q")
@@ -432,44 +356,16 @@ def with_accelerations(sys, ac: Aircraft):
             rows_c.append((U * (A[ib] + unit("r")) + x * A[ir] - z * A[ip]) / g - math.cos(th) * unit("phi"))
             rows_d.append((U * B[ib] + x * B[ir] - z * B[ip]) / g)
             names.append(f"ny_{where}")
-    return control.ss(
-        A,
-        B,
-        np.vstack([sys.C, *rows_c]),
-        np.vstack([sys.D, *rows_d]),
-        states=labels,
-        inputs=list(sys.input_labels),
-        outputs=[*sys.output_labels, *names],
-        name=sys.name,
-    )
-
-
-def _block_diagonal(parts, name):
-    from scipy.linalg import block_diag
-
-    return control.ss(
-        *(block_diag(*(np.asarray(getattr(p, m), dtype=float) for p in parts)) for m in "ABCD"),
-        states=[s for p in parts for s in p.state_labels],
-        inputs=[s for p in parts for s in p.input_labels],
-        outputs=[s for p in parts for s in p.output_labels],
-        name=name,
-    )
+    C, D = np.vstack([sys.C, *rows_c]), np.vstack([sys.D, *rows_d])
+    return _ss(A, B, C, D, labels, sys.input_labels, [*sys.output_labels, *names], sys.name)
 
 
 def subsystem(sys, inputs, outputs, name=None):
     """``sys`` with only the named inputs and outputs (all states kept)."""
     ii = [list(sys.input_labels).index(s) for s in inputs]
     oo = [list(sys.output_labels).index(s) for s in outputs]
-    return control.ss(
-        sys.A,
-        np.asarray(sys.B)[:, ii],
-        np.asarray(sys.C)[oo],
-        np.asarray(sys.D)[np.ix_(oo, ii)],
-        states=list(sys.state_labels),
-        inputs=list(inputs),
-        outputs=list(outputs),
-        name=sys.name if name is None else name,
-    )
+    B, C, D = np.asarray(sys.B)[:, ii], np.asarray(sys.C)[oo], np.asarray(sys.D)[np.ix_(oo, ii)]
+    return _ss(sys.A, B, C, D, sys.state_labels, inputs, outputs, sys.name if name is None else name)
 
 
 def select_outputs(sys, outputs):
@@ -480,12 +376,11 @@ def select_outputs(sys, outputs):
 def _bank_hold(sys, gain: float):
     """``sys`` (with input ``da`` and state ``phi``) with the wings held level: δa = −K φ."""
     labels, inputs = list(sys.state_labels), list(sys.input_labels)
-    ia, iphi = inputs.index("da"), labels.index("phi")
     K = np.zeros((sys.ninputs, sys.nstates))
-    K[ia, iphi] = -gain
+    K[inputs.index("da"), labels.index("phi")] = -gain
     A = np.asarray(sys.A) + np.asarray(sys.B) @ K
     C = np.asarray(sys.C) + np.asarray(sys.D) @ K
-    return control.ss(A, sys.B, C, sys.D, states=labels, inputs=inputs, outputs=list(sys.output_labels), name=sys.name)
+    return _ss(A, sys.B, C, sys.D, labels, inputs, sys.output_labels, sys.name)
 
 
 def gust_model(
@@ -501,9 +396,8 @@ def gust_model(
     ----------
     ac : Aircraft
     yaw_damper, pitch_damper : bool or float
-        Close the damper of :func:`flightdyn.augmentation.yaw_damper` /
-        :func:`~flightdyn.augmentation.pitch_damper`: ``True`` with its
-        default (designed) gain, a number for that gain.
+        Close the damper of :func:`flightdyn.augmentation.yaw_damper` / :func:`~flightdyn.augmentation.pitch_damper`:
+        ``True`` with its default (designed) gain, a number for that gain.
     wings_leveller : float
         K, rad of aileron per rad of bank, fed back as δa = −Kφ (0: none); where the spiral is
         unstable the lateral outputs have a steady RMS only with one.
@@ -518,6 +412,8 @@ def gust_model(
     TurbulenceError
         If the data have no ``[stations]`` section (``with_accelerations``).
     """
+    from scipy.linalg import block_diag
+
     from . import augmentation as au
     from .linear import longitudinal
 
@@ -528,12 +424,14 @@ def gust_model(
     lat = closed(lateral, au.yaw_damper, yaw_damper)
     if wings_leveller:
         lat = _bank_hold(lat, float(wings_leveller))
-    lon = with_accelerations(with_gusts(lon, ac), ac)
-    lat = with_accelerations(with_gusts(lat, ac), ac)
+    lon, lat = (with_accelerations(with_gusts(part, ac), ac) for part in (lon, lat))
     lon = subsystem(lon, ("ug", "wg"), [*LONGITUDINAL_STATES, *(a for a in ACCELERATIONS if a.startswith("nz"))], "lon")
     lat = subsystem(lat, ("vg", "pg"), [*LATERAL_STATES[:4], *(a for a in ACCELERATIONS if a.startswith("ny"))], "lat")
-    sys = _block_diagonal([lon, lat], "airplane in gusts")
-    return subsystem(sys, ["ug", "wg", "vg", "pg"], list(OUTPUTS), "airplane in gusts")
+    # the two halves side by side: block-diagonal matrices, labels in order
+    matrices = (block_diag(*(np.asarray(getattr(p, m), dtype=float) for p in (lon, lat))) for m in "ABCD")
+    labels = ([s for p in (lon, lat) for s in getattr(p, f"{kind}_labels")] for kind in ("state", "input", "output"))
+    sys = _ss(*matrices, *labels, "airplane in gusts")
+    return subsystem(sys, ["ug", "wg", "vg", "pg"], OUTPUTS, "airplane in gusts")
 
 
 def turbulence_model(
@@ -562,9 +460,8 @@ def turbulence_model(
     Returns
     -------
     control.StateSpace
-        Inputs ``white_u, white_v, white_w, white_p``; outputs
-        :data:`OUTPUTS` (states in m/s, rad, rad/s; accelerations in g) and
-        the gusts ``ug, vg, wg, pg``.
+        Inputs ``white_u, white_v, white_w, white_p``; outputs :data:`OUTPUTS` (states in m/s, rad,
+        rad/s; accelerations in g) and the gusts ``ug, vg, wg, pg``.
 
     Raises
     ------
@@ -574,29 +471,18 @@ def turbulence_model(
     dr = turbulence if turbulence is not None else dryden(ac, intensity, height)
     plant = gust_model(ac, yaw_damper=yaw_damper, pitch_damper=pitch_damper, wings_leveller=wings_leveller)
     f = dr.filters()
-    gi = [list(f.output_labels).index(s) for s in plant.input_labels]
-    Cf = np.asarray(f.C)[gi]
+    Cf = np.asarray(f.C)[[list(f.output_labels).index(s) for s in plant.input_labels]]
     n, nf = plant.nstates, f.nstates
     A = np.block([[np.asarray(plant.A), np.asarray(plant.B) @ Cf], [np.zeros((nf, n)), np.asarray(f.A)]])
     B = np.vstack([np.zeros((n, f.ninputs)), np.asarray(f.B)])
     C = np.vstack(
         [np.hstack([np.asarray(plant.C), np.asarray(plant.D) @ Cf]), np.hstack([np.zeros((4, n)), np.asarray(f.C)])]
     )
-    return control.ss(
-        A,
-        B,
-        C,
-        np.zeros((C.shape[0], f.ninputs)),
-        states=[*plant.state_labels, *f.state_labels],
-        inputs=list(f.input_labels),
-        outputs=[*plant.output_labels, *f.output_labels],
-        name="airplane in turbulence",
-    )
+    states, outputs = [*plant.state_labels, *f.state_labels], [*plant.output_labels, *f.output_labels]
+    return _ss(A, B, C, np.zeros((C.shape[0], f.ninputs)), states, f.input_labels, outputs, "airplane in turbulence")
 
 
-# --------------------------------------------------------------------------
-# Statistics
-# --------------------------------------------------------------------------
+# ---- Statistics ----
 def covariance(sys) -> np.ndarray:
     """The steady-state covariance of the state under unit-intensity white noise: AP + PA' + BB' = 0.
 
@@ -618,31 +504,15 @@ def covariance(sys) -> np.ndarray:
     return solve_continuous_lyapunov(np.asarray(sys.A), -B @ B.T)
 
 
-def _needed(sys) -> np.ndarray:
-    """Indices of the states the outputs depend on: those the C matrix reads, and every state they depend on."""
-    A, C = np.asarray(sys.A), np.asarray(sys.C)
-    need = np.any(C != 0.0, axis=0)
-    while True:
-        more = need | np.any(A[need] != 0.0, axis=0)
-        if (more == need).all():
-            return np.flatnonzero(need)
-        need = more
-
-
 def _reduced(sys):
     """``sys`` without the states its outputs do not depend on (so that an unrelated unstable root does not matter)."""
-    keep = _needed(sys)
     A, B, C = np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C)
-    return control.ss(
-        A[np.ix_(keep, keep)],
-        B[keep],
-        C[:, keep],
-        sys.D,
-        states=[sys.state_labels[i] for i in keep],
-        inputs=list(sys.input_labels),
-        outputs=list(sys.output_labels),
-        name=sys.name,
-    )
+    need = np.any(C != 0.0, axis=0)  # the states C reads, then every state those depend on
+    while ((more := need | np.any(A[need] != 0.0, axis=0)) != need).any():
+        need = more
+    keep = np.flatnonzero(need)
+    states = [sys.state_labels[i] for i in keep]
+    return _ss(A[np.ix_(keep, keep)], B[keep], C[:, keep], sys.D, states, sys.input_labels, sys.output_labels, sys.name)
 
 
 def rms(sys) -> dict[str, float]:
@@ -661,8 +531,7 @@ def rms(sys) -> dict[str, float]:
     if np.any(np.asarray(sys.D)):
         raise ValueError("the outputs have direct feedthrough from white noise: their variance is infinite")
     sys = _reduced(sys)
-    P = covariance(sys)
-    C = np.asarray(sys.C)
+    P, C = covariance(sys), np.asarray(sys.C)
     var = np.einsum("ij,jk,ik->i", C, P, C)
     return {name: float(math.sqrt(max(v, 0.0))) for name, v in zip(sys.output_labels, var, strict=True)}
 
@@ -676,8 +545,7 @@ def sampling_error(sys, duration: float) -> dict[str, float]:
     """
     from scipy.linalg import solve_continuous_lyapunov
 
-    P = covariance(sys)
-    A, C = np.asarray(sys.A), np.asarray(sys.C)
+    P, A, C = covariance(sys), np.asarray(sys.A), np.asarray(sys.C)
     out = {}
     for name, c in zip(sys.output_labels, C, strict=True):
         v = P @ c
@@ -691,8 +559,7 @@ def frequency_response(sys, omega) -> np.ndarray:
     """``H[k, i, j]``: the response of output i to input j at ``omega[k]`` rad/s: C (jωI − A)⁻¹ B + D."""
     A, B, C, D = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
     w = np.asarray(omega, dtype=float)
-    n = A.shape[0]
-    M = 1j * w[:, None, None] * np.eye(n)[None] - A[None]
+    M = 1j * w[:, None, None] * np.eye(A.shape[0])[None] - A[None]
     X = np.linalg.solve(M, np.broadcast_to(B.astype(complex), (len(w), *B.shape)))
     return np.einsum("ik,wkj->wij", C, X) + D[None]
 
@@ -753,8 +620,7 @@ def simulate(sys, duration: float, dt: float, seed: int):
     F = expm(M)
     Ad, Bd = F[:n, :n], F[:n, n:]
     steps = int(round(duration / dt))
-    rng = np.random.default_rng(seed)
-    w = rng.standard_normal((steps, m)) / math.sqrt(dt)
+    w = np.random.default_rng(seed).standard_normal((steps, m)) / math.sqrt(dt)
     x = np.zeros((steps + 1, n))
     for k in range(steps):
         x[k + 1] = Ad @ x[k] + Bd @ w[k]
@@ -763,9 +629,7 @@ def simulate(sys, duration: float, dt: float, seed: int):
     return t, {name: y[:, i] for i, name in enumerate(sys.output_labels)}
 
 
-# --------------------------------------------------------------------------
-# A discrete gust
-# --------------------------------------------------------------------------
+# ---- A discrete gust ----
 def one_minus_cosine(t, speed: float, gradient: float, amplitude: float) -> np.ndarray:
     """The 1-cosine gust met at ``t = 0``: :math:`\\frac{U_{ds}}{2}(1 - \\cos(\\pi s/H))` for ``0 ≤ s ≤ 2H``.
 
@@ -791,8 +655,7 @@ def gust_load(ac: Aircraft, amplitude: float, gradient: float, *, duration: floa
     plant = subsystem(gust_model(ac), ("wg",), ("nz_cg",), "wg -> nz")
     t = np.arange(0.0, duration + dt / 2, dt)
     w = -one_minus_cosine(t, ac.V, gradient, amplitude)  # w is down in stability axes
-    resp = control.forced_response(plant, T=t, U=w[None, :])
-    return t, np.asarray(resp.outputs).reshape(-1)
+    return t, np.asarray(control.forced_response(plant, T=t, U=w[None, :]).outputs).reshape(-1)
 
 
 def pratt_walker(ac: Aircraft, ude: float = PRATT_WALKER_UDE_FTS * FT, chord: float | None = None) -> dict[str, float]:

@@ -19,15 +19,8 @@ from .airframe import airframe, fuselage_length
 from .recordings import GHOST, PAIR_COLOURS, TWIN, Scene, comparison_scene, scene
 
 __all__ = [
-    "AIRCRAFT_ENTITY",
-    "log",
-    "recording",
-    "comparison_recording",
-    "save",
-    "write_file",
-    "recording_bytes",
-    "show",
-]
+    "AIRCRAFT_ENTITY", "log", "recording", "comparison_recording", "save", "write_file", "recording_bytes", "show",
+]  # fmt: skip
 
 #: Entity path of the airplane of a mode or response recording (its attitude and position).
 AIRCRAFT_ENTITY = "world/aircraft"

@@ -244,23 +244,34 @@ def test_the_package_knows_nothing_of_the_book_s_layer():
             assert build not in text, (path.name, build)
 
 
-def _private_uses(source: str) -> list[str]:
-    """The private flightdyn names a piece of Python imports or reads: ``from flightdyn.x import _y``
-    (on one line or many), or ``alias._y`` where ``alias`` is flightdyn or one of its modules."""
+def _flightdyn_imports(tree) -> tuple[set[str], list[str]]:
+    """The names bound to flightdyn or its modules and members by a parsed piece of Python, and the
+    private names it imports (``from flightdyn.x import _y``, on one line or many)."""
     import ast
 
-    tree = ast.parse(source)
-    aliases, found = set(), []
+    aliases, private = set(), []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             aliases |= {a.asname or a.name for a in node.names if a.name.split(".")[0] == "flightdyn"}
         elif isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "flightdyn":
             for a in node.names:
                 if a.name.startswith("_"):
-                    found.append(f"{node.module}.{a.name}")
+                    private.append(f"{node.module}.{a.name}")
                 aliases.add(a.asname or a.name)
+    return aliases, private
+
+
+def _private_uses(source: str, aliases=()) -> list[str]:
+    """The private flightdyn names a piece of Python imports or reads: a private import, or ``alias._y``
+    where ``alias`` is flightdyn or one of its modules, imported here or named in ``aliases`` (a
+    notebook's imports from its other cells)."""
+    import ast
+
+    tree = ast.parse(source)
+    bound, found = _flightdyn_imports(tree)
+    bound |= set(aliases)
     for node in ast.walk(tree):
-        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases:
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in bound:
             if node.attr.startswith("_") and not node.attr.startswith("__"):
                 found.append(f"{node.value.id}.{node.attr}")
     return found
@@ -281,19 +292,31 @@ def test_the_book_s_layer_uses_only_the_package_s_public_names():
         assert not _private_uses(path.read_text(encoding="utf-8")), path.name
 
 
-def test_a_chapter_s_visible_code_uses_only_the_package_s_public_names():
-    """What a reader sees and copies calls flightdyn's public names only, and nothing of the book's layer."""
+def _code_cells(path):
+    """(source, shown) of each code cell of a notebook; ``shown`` is False for hidden or removed input."""
+    for c in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+        if c["cell_type"] == "code":
+            tags = set(c.get("metadata", {}).get("tags", []))
+            yield "".join(c["source"]), not {"remove-input", "remove-cell", "hide-input"} & tags
+
+
+def test_the_private_name_finder_knows_a_notebook_s_imports_from_another_cell():
+    assert _private_uses("au._lag(1.0)") == []
+    assert _private_uses("au._lag(1.0)", aliases={"au"}) == ["au._lag"]
+
+
+def test_the_chapters_use_only_the_package_s_public_names():
+    """Every code cell, hidden or not, calls flightdyn as any user would; what a reader sees and copies
+    uses nothing of the book's layer either."""
+    import ast
+
     for path in sorted((ROOT / "book").glob("*.ipynb")):
-        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
-        shown = [
-            "".join(c["source"])
-            for c in cells
-            if c["cell_type"] == "code"
-            and not {"remove-input", "remove-cell", "hide-input"} & set(c.get("metadata", {}).get("tags", []))
-        ]
-        for source in shown:
-            assert not _private_uses(source), (path.name, source[:80])
-            assert "_ext" not in source and "book." not in source, (path.name, source[:80])
+        cells = list(_code_cells(path))
+        aliases = set().union(*(_flightdyn_imports(ast.parse(src))[0] for src, _ in cells))
+        for source, shown in cells:
+            assert not _private_uses(source, aliases), (path.name, source[:80])
+            if shown:
+                assert "_ext" not in source and "book." not in source, (path.name, source[:80])
 
 
 def test_a_glued_number_that_is_rounding_noise_is_refused():

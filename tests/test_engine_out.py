@@ -122,6 +122,23 @@ def test_without_propulsion_data_a_clear_error():
         eq.engine_out(fd.load(APPROACH), 5)
 
 
+@pytest.mark.parametrize("fn", [eq.engine_out, eq.zero_sideslip_bank])
+@pytest.mark.parametrize(
+    "speed, thrust, words",
+    [
+        (0.0, None, "speed must be"),
+        (-5.0, None, "speed must be"),
+        (math.nan, None, "speed must be"),
+        (None, -1.0, "thrust must be"),
+        (None, math.inf, "thrust must be"),
+    ],
+)
+def test_a_bad_speed_or_thrust_is_named_by_both_balances(fn, speed, thrust, words):
+    # zero_sideslip_bank divided by a zero dynamic pressure before it checked its speed
+    with pytest.raises(ValueError, match=words):
+        fn(fd.load(APPROACH), speed=speed, thrust=thrust)
+
+
 def _toml(edit):
     text = fd.aircraft.bundled_path(APPROACH).read_text()
     return edit(text)
