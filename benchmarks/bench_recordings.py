@@ -1,6 +1,6 @@
 """Time and size of the rerun recordings (flightdyn.viz), measured in one run.
 
-Usage: python benchmarks/bench_recordings.py
+Usage: python benchmarks/bench_recordings.py [--only NAME,NAME,...]
 
 Prints, for each recording, the number of samples, the time to simulate and
 write it and the size of the .rrd file, then the total; and, for one
@@ -10,6 +10,7 @@ row by row.  Budget: each recording at most 1 MB.
 
 from __future__ import annotations
 
+import argparse
 import tempfile
 import time
 from pathlib import Path
@@ -20,12 +21,16 @@ import flightdyn as fd
 from flightdyn import recordings, viz
 
 
-def main() -> None:
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", help="comma-separated recording names (default: all of flightdyn.recordings.NAMES)")
+    args = ap.parse_args(argv)
+    names = args.only.split(",") if args.only else recordings.NAMES
     ac = fd.load("b747-200-cruise")
     with tempfile.TemporaryDirectory() as tmp:
         total_t, total_b = 0.0, 0
         print(f"{'recording':<16}{'samples':>8}{'time s':>9}{'size KiB':>10}")
-        for name in recordings.NAMES:
+        for name in names:
             start = time.perf_counter()
             m = recordings.motion(ac, name)
             path = viz.save(ac, name, Path(tmp) / f"{name}.rrd")

@@ -1,13 +1,10 @@
 """Aerodynamic models: the loads that drive the rigid body (:mod:`flightdyn.rigidbody`).
 
-Each model is a callable ``loads(x, alpha1, de, ih, da, dr, CTx)`` returning two
-lists of six numbers, ``X, Y, Z, L, M, N`` in body axes (N and N m): the loads
-without the :math:`\\dot\\alpha` terms, and the loads per unit :math:`\\dot\\alpha`
-(rad/s).  ``x`` holds the states of ``flightdyn.rigidbody.STATES`` (``u, v, w,
-p, q, r`` first; the altitude ``x[11]`` is read only with ``density="isa"``),
-``alpha1`` is the angle between the body reference line and the states' body
-x axis, and the controls are absolute settings (rad; ``CTx`` the thrust
-coefficient).
+Each model is a callable ``loads(x, alpha1, de, ih, da, dr, CTx)`` returning two lists of six numbers, ``X, Y, Z,
+L, M, N`` in body axes (N and N m): the loads without the :math:`\\dot\\alpha` terms, and the loads per unit
+:math:`\\dot\\alpha` (rad/s).  ``x`` holds the states of ``flightdyn.rigidbody.STATES`` (``u, v, w, p, q, r`` first;
+the altitude ``x[11]`` is read only with ``density="isa"``), ``alpha1`` is the angle between the body reference line
+and the states' body x axis, and the controls are absolute settings (rad; ``CTx`` the thrust coefficient).
 """
 
 from __future__ import annotations
@@ -31,9 +28,9 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
     ----------
     ac : Aircraft
     density : {"constant", "isa"}
-        ``"constant"``: the data's density :math:`\\rho_1 = 2\\bar q_1/U_1^2` at every
-        height; ``"isa"``: :math:`\\rho(h) = \\rho_1\\,\\rho_{ISA}(h)/\\rho_{ISA}(h_1)`,
-        thrust included (it is a coefficient times :math:`\\bar q S`).
+        ``"constant"``: the data's density :math:`\\rho_1 = 2\\bar q_1/U_1^2` at every height; ``"isa"``:
+        :math:`\\rho(h) = \\rho_1\\,\\rho_{ISA}(h)/\\rho_{ISA}(h_1)`, thrust included (it is a coefficient times
+        :math:`\\bar q S`).
 
     Returns
     -------
@@ -46,9 +43,8 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
 
     Notes
     -----
-    With :math:`V = |\\mathbf v|`, :math:`\\hat u = (V - U_1)/U_1`,
-    :math:`\\alpha = \\operatorname{atan2}(w, u)`, :math:`\\beta = \\arcsin(v/V)`,
-    :math:`\\hat q = q\\bar c/2V`, :math:`\\hat p, \\hat r = (p, r)\\,b/2V`,
+    With :math:`V = |\\mathbf v|`, :math:`\\hat u = (V - U_1)/U_1`, :math:`\\alpha = \\operatorname{atan2}(w, u)`,
+    :math:`\\beta = \\arcsin(v/V)`, :math:`\\hat q = q\\bar c/2V`, :math:`\\hat p, \\hat r = (p, r)\\,b/2V`,
     :math:`\\hat{\\dot\\alpha} = \\dot\\alpha\\bar c/2V`:
 
     .. math::
@@ -61,17 +57,14 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
             + C_{m_{T_1}} + C_{m_{T_u}}\\hat u + C_{m_{T_\\alpha}}\\alpha\\\\
         C_{T_x} &= C_{T_{x,\\mathrm{set}}} + C_{T_{x_u}}\\hat u
 
-    and :math:`C_y, C_l, C_n` linear in :math:`\\beta, \\hat p, \\hat r, \\delta_a,
-    \\delta_r` (with :math:`C_{n_\\beta} + C_{n_{T_\\beta}}`).  Forces are
-    :math:`\\bar q S` times the coefficients, :math:`\\bar q = \\tfrac12\\rho V^2`;
-    :math:`X = \\bar q S(C_L\\sin\\alpha - C_D\\cos\\alpha + C_{T_x})`,
-    :math:`Z = -\\bar q S(C_L\\cos\\alpha + C_D\\sin\\alpha)`; side force along
-    :math:`y`, thrust along :math:`x`.
+    and :math:`C_y, C_l, C_n` linear in :math:`\\beta, \\hat p, \\hat r, \\delta_a, \\delta_r` (with
+    :math:`C_{n_\\beta} + C_{n_{T_\\beta}}`).  Forces are :math:`\\bar q S` times the coefficients,
+    :math:`\\bar q = \\tfrac12\\rho V^2`; :math:`X = \\bar q S(C_L\\sin\\alpha - C_D\\cos\\alpha + C_{T_x})`,
+    :math:`Z = -\\bar q S(C_L\\cos\\alpha + C_D\\sin\\alpha)`; side force along :math:`y`, thrust along :math:`x`.
     """
     if density not in DENSITIES:
         raise ValueError(f"density must be one of {', '.join(DENSITIES)}, not {density!r}")
-    S, cbar, b, U1 = ac.S, ac.cbar, ac.b, ac.V
-    rho1 = 2.0 * ac.qbar / ac.V**2
+    S, cbar, b, U1, rho1 = ac.S, ac.cbar, ac.b, ac.V, 2.0 * ac.qbar / ac.V**2
     if density == "isa":
         from .atmosphere import isa
 
@@ -94,14 +87,11 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
         u, v, w, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
         V2 = u * u + v * v + w * w
         V = sqrt(V2)
-        alpha = atan2(w, u)
-        beta = asin(v / V)
-        uhat = (V - U1) / U1
+        alpha, beta, uhat = atan2(w, u), asin(v / V), (V - U1) / U1
         rho = rho1 if rho_at is None else rho_at(x[11])
         qS = 0.5 * rho * V2 * S
         kc, kb = cbar / (2.0 * V), b / (2.0 * V)
-        ab = alpha1 + alpha
-        ca, sa = cos(alpha), sin(alpha)
+        ab, ca, sa = alpha1 + alpha, cos(alpha), sin(alpha)
         CL = CL0 + CLa * ab + CLu * uhat + CLq * q * kc + CLde * de + CLih * ih
         CD = CD0 + CDa * ab + CDu * uhat + CDde * de + CDih * ih
         CT = CTx + CTxu * uhat
@@ -111,15 +101,9 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
         Cn = Cnb * beta + (Cnp * p + Cnr * r) * kb + Cnda * da + Cndr * dr
         # the alphadot lift, like all lift, perpendicular to the velocity
         dL = qS * CLad * kc
+        X, Z = qS * (CL * sa - CD * ca + CT), -qS * (CL * ca + CD * sa)
         return (
-            [
-                qS * (CL * sa - CD * ca + CT),
-                qS * CY,
-                -qS * (CL * ca + CD * sa),
-                qS * b * Cl,
-                qS * cbar * Cm,
-                qS * b * Cn,
-            ],
+            [X, qS * CY, Z, qS * b * Cl, qS * cbar * Cm, qS * b * Cn],
             [dL * sa, 0.0, -dL * ca, 0.0, qS * cbar * Cmad * kc, 0.0],
         )
 
@@ -129,16 +113,13 @@ def coefficient_model(ac: Aircraft, density: str = "constant") -> Loads:
 def derivative_model(ac: Aircraft) -> Loads:
     """The loads of the dimensional derivatives, about the data's steady state.
 
-    The steady loads :math:`X_1 = mg\\sin\\theta_1`, :math:`Z_1 = -mg\\cos\\theta_1`
-    (no moments), plus the derivatives times the perturbations :math:`u = V - U_1`,
-    :math:`\\alpha = \\operatorname{atan2}(w, u)`, :math:`\\beta = \\arcsin(v/V)`,
-    the rates and the controls: forces are the mass, moments the stability-axis
-    inertia, times the derivatives.  ``alpha1`` is ignored; ``CTx`` adds
-    :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})` to :math:`X`.  The model's linearisation
-    is exactly the linear model of ``flightdyn.linear``.
+    The steady loads :math:`X_1 = mg\\sin\\theta_1`, :math:`Z_1 = -mg\\cos\\theta_1` (no moments), plus the
+    derivatives times the perturbations :math:`u = V - U_1`, :math:`\\alpha = \\operatorname{atan2}(w, u)`,
+    :math:`\\beta = \\arcsin(v/V)`, the rates and the controls: forces are the mass, moments the stability-axis
+    inertia, times the derivatives.  ``alpha1`` is ignored; ``CTx`` adds :math:`\\bar q_1 S(C_{T_x} - C_{T_{x_1}})`
+    to :math:`X`.  The model's linearisation is exactly the linear model of ``flightdyn.linear``.
     """
-    d = dimensional_derivatives(ac)
-    inertia = stability_inertia(ac)
+    d, inertia = dimensional_derivatives(ac), stability_inertia(ac)
     m, g, U1, th1 = ac.m, ac.g, ac.V, ac.theta1
     Ixx, Iyy, Izz = inertia["Ixx"], inertia["Iyy"], inertia["Izz"]
     qS1, CTx1 = ac.qbar * ac.S, ac.CTx1

@@ -1,10 +1,8 @@
 """Low-order approximations of the natural modes, in closed form.
 
-All use the dimensional derivatives of
-:func:`flightdyn.derivatives.dimensional_derivatives` (SI units) about level
-flight and return :class:`~flightdyn.modes.Mode` objects with an empty
-``shape``.  The lateral ones use the primed derivatives
-(:func:`flightdyn.derivatives.primed_derivatives`).
+All use the dimensional derivatives of :func:`flightdyn.derivatives.dimensional_derivatives` (SI units) about level
+flight and return :class:`~flightdyn.modes.Mode` objects with an empty ``shape``.  The lateral ones use the primed
+derivatives (:func:`flightdyn.derivatives.primed_derivatives`).
 """
 
 from __future__ import annotations
@@ -31,13 +29,7 @@ def quadratic_mode(name: str, a1: float, a0: float) -> Mode:
         lam = complex(-a1 / 2.0, math.sqrt(-disc) / 2.0)
         return mode_of(name, (lam, lam.conjugate()), "oscillatory")
     r = math.sqrt(disc)
-    l1, l2 = complex((-a1 + r) / 2.0), complex((-a1 - r) / 2.0)
-    return mode_of(name, (l1, l2), "real-pair")
-
-
-def _real_mode(name: str, lam: float) -> Mode:
-    lam = complex(lam)
-    return mode_of(name, (lam,), "real")
+    return mode_of(name, (complex((-a1 + r) / 2.0), complex((-a1 - r) / 2.0)), "real-pair")
 
 
 def short_period(ac: Aircraft, simplified: bool = False) -> Mode:
@@ -65,9 +57,7 @@ def short_period(ac: Aircraft, simplified: bool = False) -> Mode:
     Za, Ma, Mq, Mad = d["Zalpha"], d["Malpha"] + d["MTalpha"], d["Mq"], d["Malphadot"]
     Zad, Zq = (0.0, 0.0) if simplified else (d["Zalphadot"], d["Zq"])
     den = U - Zad
-    a1 = -(Mq + (Za + Mad * (U + Zq)) / den)
-    a0 = (Za * Mq - Ma * (U + Zq)) / den
-    return quadratic_mode("short-period", a1, a0)
+    return quadratic_mode("short-period", -(Mq + (Za + Mad * (U + Zq)) / den), (Za * Mq - Ma * (U + Zq)) / den)
 
 
 def phugoid_lanchester(ac: Aircraft) -> Mode:
@@ -107,7 +97,7 @@ def phugoid_3dof(ac: Aircraft) -> Mode:
 
 def roll_subsidence(ac: Aircraft) -> Mode:
     """Single-degree-of-freedom roll: ``p_dot = L_p' p``, so ``tau = -1 / L_p'``."""
-    return _real_mode("roll", primed_derivatives(ac)["Lp"])
+    return mode_of("roll", (complex(primed_derivatives(ac)["Lp"]),), "real")
 
 
 def spiral_criterion(ac: Aircraft) -> float:
@@ -132,7 +122,7 @@ def spiral(ac: Aircraft) -> Mode:
     Lb, Lp, Lr, Nb, Np, Nr = (p[k] for k in ("Lbeta", "Lp", "Lr", "Nbeta", "Np", "Nr"))
     crit = Lb * Nr - Nb * Lr
     den = d["Ybeta"] * (Lr * Np - Lp * Nr) + (U - d["Yr"]) * (Lb * Np - Lp * Nb) + d["Yp"] * crit
-    return _real_mode("spiral", -g * crit / den)
+    return mode_of("spiral", (complex(-g * crit / den),), "real")
 
 
 def dutch_roll(ac: Aircraft) -> Mode:
@@ -152,16 +142,10 @@ def dutch_roll(ac: Aircraft) -> Mode:
 def relative_errors(approx: Mode, full: Mode) -> dict[str, float]:
     """Relative error ``approx/full - 1`` of each figure both modes have.
 
-    Keys among ``wn, zeta, period, t_half, t_double, tau`` and ``"re"``,
-    ``"im"`` (the parts of the eigenvalue, where non-zero in ``full``).
+    Keys among ``wn, zeta, period, t_half, t_double, tau`` and ``"re"``, ``"im"`` (the parts of the eigenvalue, where
+    non-zero in ``full``).
     """
-    out = {}
-    for key in ("wn", "zeta", "period", "t_half", "t_double", "tau"):
-        a, f = getattr(approx, key), getattr(full, key)
-        if a is not None and f is not None and f != 0:
-            out[key] = a / f - 1.0
-    for key, part in (("re", lambda z: z.real), ("im", lambda z: z.imag)):
-        f = part(full.eigenvalue)
-        if f != 0:
-            out[key] = part(approx.eigenvalue) / f - 1.0
-    return out
+    lam, ref = approx.eigenvalue, full.eigenvalue
+    pairs = [(k, getattr(approx, k), getattr(full, k)) for k in ("wn", "zeta", "period", "t_half", "t_double", "tau")]
+    pairs += [("re", lam.real, ref.real), ("im", lam.imag, ref.imag)]
+    return {k: a / f - 1.0 for k, a, f in pairs if a is not None and f is not None and f != 0}

@@ -1,7 +1,7 @@
 """The International Standard Atmosphere (ISO 2533:1975 / US Standard Atmosphere 1976), -610 m to 20 km.
 
-Two layers: the troposphere (-6.5 K/km up to 11 km) and the isothermal lower
-stratosphere (216.65 K).  Altitudes are geopotential.
+Two layers: the troposphere (-6.5 K/km up to 11 km) and the isothermal lower stratosphere (216.65 K).  Altitudes
+are geopotential.
 """
 
 from __future__ import annotations
@@ -48,5 +48,4 @@ def isa(h: float) -> dict[str, float]:
     else:
         T = _T11
         p = _P11 * math.exp(-G0 * (h - _H11) / (R_AIR * T))
-    rho = p / (R_AIR * T)
-    return {"T": T, "p": p, "rho": rho, "a": math.sqrt(GAMMA_AIR * R_AIR * T)}
+    return {"T": T, "p": p, "rho": p / (R_AIR * T), "a": math.sqrt(GAMMA_AIR * R_AIR * T)}

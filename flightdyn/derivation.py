@@ -1,10 +1,10 @@
 """The linearised equations of motion derived in SymPy, from Newton–Euler to the state-space form.
 
-Each step after the first takes the previous step's ``Step``; steps 1 to 5 return a ``Step`` of
-unevaluated ``sympy.Eq``, step 6 a dict:
+Each step after the first takes the previous step's ``Step``; steps 1 to 5 return a ``Step`` of unevaluated
+``sympy.Eq``, step 6 a dict:
 
-1. :func:`newton_euler`: the rigid-body equations in body axes (:math:`I_{xy} = I_{yz} = 0`),
-   with the Euler-angle kinematics, solved for the rates;
+1. :func:`newton_euler`: the rigid-body equations in body axes (:math:`I_{xy} = I_{yz} = 0`), with the Euler-angle
+   kinematics, solved for the rates;
 2. :func:`perturb`: every variable as steady value plus perturbation;
 3. :func:`small_angle`: :math:`\\cos\\varphi\\approx 1`, :math:`\\sin\\varphi\\approx\\varphi`,
    :math:`\\tan\\varphi\\approx\\varphi` for the perturbation angles;
@@ -14,9 +14,9 @@ unevaluated ``sympy.Eq``, step 6 a dict:
    :math:`v = U_s\\beta`; :math:`E\\dot x = A'x + B'u` and :math:`\\dot x = Ax + Bu`.
 
 :func:`derive` runs all the steps (cached); :func:`evaluate` puts the numbers of an
-:class:`~flightdyn.aircraft.Aircraft` into any result.  :mod:`flightdyn.rigidbody` compiles the
-step-1 equations for the nonlinear model.  All symbols are in :data:`SYMBOLS`; the dimensional
-derivatives, by their :mod:`flightdyn.derivatives` key, in :data:`DERIVATIVE_SYMBOLS`.
+:class:`~flightdyn.aircraft.Aircraft` into any result.  :mod:`flightdyn.rigidbody` compiles the step-1 equations for
+the nonlinear model.  All symbols are in :data:`SYMBOLS`; the dimensional derivatives, by their
+:mod:`flightdyn.derivatives` key, in :data:`DERIVATIVE_SYMBOLS`.
 """
 
 from __future__ import annotations
@@ -46,67 +46,56 @@ def _sym(name: str, **assumptions) -> sp.Symbol:
     return sp.Symbol(name, real=True, **assumptions)
 
 
-def _tex(name: str) -> str:
-    """``name`` in LaTeX: a Greek name (``phi``, ``Theta``) with its backslash."""
-    return "\\" + name if len(name) > 1 else name
+def _eq(lhs, rhs) -> sp.Eq:
+    return sp.Eq(lhs, rhs, evaluate=False)
 
 
-def _force_tex(f: str) -> str:
-    """A force (``X``) as itself, a moment (``L``) in calligraphic type."""
-    return f if f in "XYZ" else rf"\mathcal{{{f}}}"
-
-
-# Symbols
+# ---- Symbols ----
 #: The perturbation velocities, rates and angles, by their ``SYMBOLS`` names.
 _MOTION = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
 
 
 def _make_symbols() -> SimpleNamespace:
     s = SimpleNamespace()
+
+    def dot(n):  # \dot{u}, \dot{\Phi}: a Greek name with its backslash
+        return _sym(rf"\dot{{{n}}}" if len(n) == 1 else rf"\dot{{\{n}}}")
+
+    def forces(names, suffix, fmt):  # aerodynamic (A) and thrust (T); a moment (L) in calligraphic type
+        for f in names:
+            for k in "AT":
+                setattr(s, f + k + suffix, _sym(fmt.format(rf"\mathcal{{{f}}}" if f in "LMN" else f, k)))
+
     s.m, s.g = _sym("m", positive=True), _sym("g", positive=True)
     s.Ixx, s.Iyy, s.Izz = (_sym(f"I_{{{a}}}", positive=True) for a in ("xx", "yy", "zz"))
-    s.Ixz = _sym("I_{xz}")
-    s.A1, s.B1 = _sym("A_1"), _sym("B_1")
-    s.eps = _sym(r"\varepsilon")
-    # total motion variables and their rates
+    s.Ixz, s.A1, s.B1, s.eps = _sym("I_{xz}"), _sym("A_1"), _sym("B_1"), _sym(r"\varepsilon")
+    # total motion variables and their rates, forces and moments
     s.U, s.V, s.W, s.P, s.Q, s.R = (_sym(n) for n in "UVWPQR")
     s.Phi, s.Theta, s.Psi = _sym("Phi"), _sym("Theta"), _sym("Psi")
     for n in ("U", "V", "W", "P", "Q", "R", "Phi", "Theta", "Psi"):
-        setattr(s, n + "dot", _sym(rf"\dot{{{_tex(n)}}}"))
-    # total forces and moments, aerodynamic (A) and thrust (T)
-    for f in "XYZLMN":
-        for k in "AT":
-            setattr(s, f + k, _sym(f"{_force_tex(f)}_{k}"))
+        setattr(s, n + "dot", dot(n))
+    forces("XYZLMN", "", "{}_{}")
     # steady values
-    for n in ("U", "V", "W", "P", "Q", "R"):
+    for n in ("U", "V", "W", "P", "Q", "R", "phi", "theta", "psi"):
         setattr(s, n + "s", _sym(f"{n}_s"))
-    for n in ("phi", "theta", "psi"):
-        setattr(s, n + "s", _sym(f"{n}_s"))
-        setattr(s, n + "dots", _sym(rf"\dot{{\{n}}}_s"))
-    for f in "XYZLMN":
-        for k in "AT":
-            setattr(s, f + k + "s", _sym(f"({_force_tex(f)}_{{{k}}})_s"))
+        if len(n) > 1:
+            setattr(s, n + "dots", _sym(rf"\dot{{\{n}}}_s"))
+    forces("XYZLMN", "s", "({}_{{{}}})_s")
     # perturbations
     for n in _MOTION:
         setattr(s, n, _sym(n))
-        setattr(s, n + "dot", _sym(rf"\dot{{{_tex(n)}}}"))
-    for f in "xyzlmn":
-        for k in "AT":
-            setattr(s, f + k, _sym(f"{f}_{k}"))
-    # wind angles, controls, speed
-    s.alpha, s.beta = _sym("alpha"), _sym("beta")
-    s.alphadot, s.betadot = _sym(r"\dot{\alpha}"), _sym(r"\dot{\beta}")
+        setattr(s, n + "dot", dot(n))
+    forces("xyzlmn", "", "{}_{}")
+    # wind angles, controls, speed; a generic angle for the small-angle identities
+    s.alpha, s.beta, s.alphadot, s.betadot = _sym("alpha"), _sym("beta"), dot("alpha"), dot("beta")
     s.de, s.ih, s.da, s.dr = _sym("delta_e"), _sym("i_h"), _sym("delta_a"), _sym("delta_r")
-    s.VTAS, s.VTASs = _sym("V_{TAS}"), _sym("(V_{TAS})_s")
-    s.dVTAS = _sym(r"\Delta V_{TAS}")
-    # a generic angle for the small-angle identities
+    s.VTAS, s.VTASs, s.dVTAS = _sym("V_{TAS}"), _sym("(V_{TAS})_s"), _sym(r"\Delta V_{TAS}")
     s.varphi, s.varphis = _sym(r"\varphi"), _sym(r"\varphi_s")
     return s
 
 
-#: Every symbol of the derivation, by a short Python name (``SYMBOLS.Ixz``,
-#: ``SYMBOLS.phidots`` for :math:`\dot\phi_s`, ``SYMBOLS.XAs`` for
-#: :math:`(X_A)_s`, ``SYMBOLS.xA`` for :math:`x_A`, ...).
+#: Every symbol of the derivation, by a short Python name (``SYMBOLS.Ixz``, ``SYMBOLS.phidots`` for
+#: :math:`\dot\phi_s`, ``SYMBOLS.XAs`` for :math:`(X_A)_s`, ``SYMBOLS.xA`` for :math:`x_A`, ...).
 SYMBOLS = _make_symbols()
 _S = SYMBOLS
 
@@ -128,10 +117,6 @@ NEWTON_KEYS = ("X", "Y", "Z", "L", "M", "N")
 SOLVED_KEYS = ("Udot", "Vdot", "Wdot", "Pdot", "Qdot", "Rdot", "Phidot", "Thetadot", "Psidot")
 
 
-def _eq(lhs, rhs) -> sp.Eq:
-    return sp.Eq(lhs, rhs, evaluate=False)
-
-
 @dataclass(frozen=True)
 class Step:
     """One step of the derivation.
@@ -141,9 +126,8 @@ class Step:
     name : str
         Short identifier (``"newton_euler"``, ``"perturbed"``, ...).
     equations : dict
-        Key -> ``sympy.Eq``: ``"X", "Y", "Z"`` (forces), ``"L", "M", "N"`` (moments), ``"p", "q",
-        "r"`` (body rates from the Euler-angle rates) and the solved forms ``"Udot"`` ...
-        ``"Psidot"``, where present.
+        Key -> ``sympy.Eq``: ``"X", "Y", "Z"`` (forces), ``"L", "M", "N"`` (moments), ``"p", "q", "r"`` (body rates
+        from the Euler-angle rates) and the solved forms ``"Udot"`` ... ``"Psidot"``, where present.
     steady : dict
         From step 4 on, the equations the steady state satisfies, by the same keys; else empty.
     extra : dict
@@ -163,22 +147,7 @@ class Step:
         return Step(name, {k: _eq(func(e.lhs), func(e.rhs)) for k, e in self.equations.items()})
 
 
-# Step 1: Newton–Euler
-def _rot1(a):
-    c, s = sp.cos(a), sp.sin(a)
-    return sp.Matrix([[1, 0, 0], [0, c, s], [0, -s, c]])
-
-
-def _rot2(a):
-    c, s = sp.cos(a), sp.sin(a)
-    return sp.Matrix([[c, 0, -s], [0, 1, 0], [s, 0, c]])
-
-
-def _rot3(a):
-    c, s = sp.cos(a), sp.sin(a)
-    return sp.Matrix([[c, s, 0], [-s, c, 0], [0, 0, 1]])
-
-
+# ---- Step 1: Newton–Euler ----
 @lru_cache(maxsize=1)
 def newton_euler() -> Step:
     """Step 1: the nonlinear equations of motion in body axes (cached).
@@ -186,41 +155,34 @@ def newton_euler() -> Step:
     Returns
     -------
     Step
-        ``equations``: ``X, Y, Z`` as :math:`m(\\dot U + QW - RV) = X_A + X_T - mg\\sin\\Theta`, ...;
-        ``L, M, N`` as :math:`I_{xx}\\dot P - I_{xz}\\dot R + \\dots = \\mathcal L_A + \\mathcal L_T`, ...;
-        ``p, q, r`` as :math:`P = \\dot\\Phi - \\dot\\Psi\\sin\\Theta`, ...; and ``Udot`` ...
-        ``Psidot`` solved for the rates.  ``extra``: ``velocity, omega, inertia, gravity, force,
-        moment, kinematic, kinematic_inverse`` and ``earth_velocity`` (the body velocity in earth
-        axes, north, east, down).  Earth to body axes is :math:`R_1(\\Phi) R_2(\\Theta) R_3(\\Psi)`.
+        ``equations``: ``X, Y, Z`` as :math:`m(\\dot U + QW - RV) = X_A + X_T - mg\\sin\\Theta`, ...; ``L, M, N`` as
+        :math:`I_{xx}\\dot P - I_{xz}\\dot R + \\dots = \\mathcal L_A + \\mathcal L_T`, ...; ``p, q, r`` as
+        :math:`P = \\dot\\Phi - \\dot\\Psi\\sin\\Theta`, ...; and ``Udot`` ... ``Psidot`` solved for the rates.
+        ``extra``: ``velocity, omega, inertia, gravity, force, moment, kinematic, kinematic_inverse`` and
+        ``earth_velocity`` (the body velocity in earth axes, north, east, down).  Earth to body axes is
+        :math:`R_1(\\Phi) R_2(\\Theta) R_3(\\Psi)`.
     """
     s = _S
-    vel = sp.Matrix([s.U, s.V, s.W])
-    om = sp.Matrix([s.P, s.Q, s.R])
-    veldot = sp.Matrix([s.Udot, s.Vdot, s.Wdot])
-    omdot = sp.Matrix([s.Pdot, s.Qdot, s.Rdot])
+    vel, om = sp.Matrix([s.U, s.V, s.W]), sp.Matrix([s.P, s.Q, s.R])
+    veldot, omdot = sp.Matrix([s.Udot, s.Vdot, s.Wdot]), sp.Matrix([s.Pdot, s.Qdot, s.Rdot])
     inertia = sp.Matrix([[s.Ixx, 0, -s.Ixz], [0, s.Iyy, 0], [-s.Ixz, 0, s.Izz]])
-    earth_to_body = _rot1(s.Phi) * _rot2(s.Theta) * _rot3(s.Psi)
+    # R_1, R_2, R_3: the rotations of the axes, SymPy's rot_axis1 to rot_axis3
+    earth_to_body = sp.rot_axis1(s.Phi) * sp.rot_axis2(s.Theta) * sp.rot_axis3(s.Psi)
     gravity = earth_to_body * sp.Matrix([0, 0, s.g])
     force = sp.Matrix([s.XA + s.XT, s.YA + s.YT, s.ZA + s.ZT])
     moment = sp.Matrix([s.LA + s.LT, s.MA + s.MT, s.NA + s.NT])
 
-    trans_lhs = s.m * (veldot + om.cross(vel))
-    trans_rhs = force + s.m * gravity
+    trans_lhs, trans_rhs = s.m * (veldot + om.cross(vel)), force + s.m * gravity
     gyro = om.cross(inertia * om)
     rot_lhs = inertia * omdot + gyro
-    eqs = {}
-    for i, k in enumerate("XYZ"):
-        eqs[k] = _eq(sp.expand(trans_lhs[i]), trans_rhs[i])
+    eqs = {k: _eq(sp.expand(trans_lhs[i]), trans_rhs[i]) for i, k in enumerate("XYZ")}
     for i, k in enumerate("LMN"):
         eqs[k] = _eq(sp.collect(sp.expand(rot_lhs[i]), [s.Pdot, s.Qdot, s.Rdot]), moment[i])
 
     # body rates from the Euler-angle rates, and the inverse
     eul = sp.Matrix([s.Phidot, s.Thetadot, s.Psidot])
-    om_euler = (
-        sp.Matrix([s.Phidot, 0, 0])
-        + _rot1(s.Phi) * sp.Matrix([0, s.Thetadot, 0])
-        + _rot1(s.Phi) * _rot2(s.Theta) * sp.Matrix([0, 0, s.Psidot])
-    )
+    om_euler = sp.Matrix([s.Phidot, 0, 0]) + sp.rot_axis1(s.Phi) * sp.Matrix([0, s.Thetadot, 0])
+    om_euler += sp.rot_axis1(s.Phi) * sp.rot_axis2(s.Theta) * sp.Matrix([0, 0, s.Psidot])
     for i, k in enumerate("pqr"):
         eqs[k] = _eq(om[i], om_euler[i])
     kin = om_euler.jacobian(eul)
@@ -230,45 +192,31 @@ def newton_euler() -> Step:
         lambda e: sp.trigsimp(e).subs(sp.sin(s.Theta), sp.tan(s.Theta) * sp.cos(s.Theta))
     )
 
-    # Solved forms.
-    solved = {}
+    # solved forms
     for i, k in enumerate(("Udot", "Vdot", "Wdot")):
-        solved[k] = _eq(veldot[i], force[i] / s.m + gravity[i] - om.cross(vel)[i])
+        eqs[k] = _eq(veldot[i], force[i] / s.m + gravity[i] - om.cross(vel)[i])
     rhs = moment - gyro
     block = sp.Matrix([[s.Ixx, -s.Ixz], [-s.Ixz, s.Izz]])
     det = sp.expand(block.det())
     lr = block.adjugate() * sp.Matrix([rhs[0], rhs[2]])
-    solved["Pdot"] = _eq(s.Pdot, sp.Mul(sp.Pow(det, -1), lr[0], evaluate=False))
-    solved["Qdot"] = _eq(s.Qdot, rhs[1] / s.Iyy)
-    solved["Rdot"] = _eq(s.Rdot, sp.Mul(sp.Pow(det, -1), lr[1], evaluate=False))
+    eqs["Pdot"] = _eq(s.Pdot, sp.Mul(sp.Pow(det, -1), lr[0], evaluate=False))
+    eqs["Qdot"] = _eq(s.Qdot, rhs[1] / s.Iyy)
+    eqs["Rdot"] = _eq(s.Rdot, sp.Mul(sp.Pow(det, -1), lr[1], evaluate=False))
     euler_rates = kin_inv * om
     for i, k in enumerate(("Phidot", "Thetadot", "Psidot")):
-        solved[k] = _eq(eul[i], sp.expand(euler_rates[i]))
-    eqs.update(solved)
-    extra = dict(
-        velocity=vel,
-        omega=om,
-        inertia=inertia,
-        gravity=gravity,
-        force=force,
-        moment=moment,
-        kinematic=kin,
-        kinematic_inverse=kin_inv,
-        earth_velocity=(earth_to_body.T * vel).applyfunc(sp.expand),
-    )
+        eqs[k] = _eq(eul[i], sp.expand(euler_rates[i]))
+    extra = dict(velocity=vel, omega=om, inertia=inertia, gravity=gravity, force=force, moment=moment, kinematic=kin)
+    extra.update(kinematic_inverse=kin_inv, earth_velocity=(earth_to_body.T * vel).applyfunc(sp.expand))
     return Step("newton_euler", eqs, extra=extra)
 
 
-# Step 2: steady + perturbed
+# ---- Step 2: steady + perturbed ----
 def perturbation_substitutions() -> dict:
-    """The substitutions of step 2, total = steady + perturbation.
-
-    Velocities and rates: :math:`U = U_s + u`, :math:`\\dot U = \\dot u`; Euler angles:
-    :math:`\\Phi = \\phi_s + \\phi`, :math:`\\dot\\Phi = \\dot\\phi_s + \\dot\\phi`; forces and moments likewise.
-    """
+    """The substitutions of step 2, total = steady + perturbation: :math:`U = U_s + u`, :math:`\\dot U = \\dot u`,
+    :math:`\\Phi = \\phi_s + \\phi`, :math:`\\dot\\Phi = \\dot\\phi_s + \\dot\\phi`, forces and moments likewise."""
     s = _S
     sub = {}
-    for big, small in zip(("U", "V", "W", "P", "Q", "R"), ("u", "v", "w", "p", "q", "r")):
+    for big, small in zip("UVWPQR", "uvwpqr"):
         sub[getattr(s, big)] = getattr(s, big + "s") + getattr(s, small)
         sub[getattr(s, big + "dot")] = getattr(s, small + "dot")
     for big, small in zip(("Phi", "Theta", "Psi"), ("phi", "theta", "psi")):
@@ -283,49 +231,37 @@ def perturbation_substitutions() -> dict:
 def perturb(step: Step) -> Step:
     """Step 2: write every variable of ``step`` as steady value plus perturbation."""
     sub = perturbation_substitutions()
-    out = step.map(lambda e: e.xreplace(sub), "perturbed")
-    return replace(out, extra={"substitutions": sub})
+    return replace(step.map(lambda e: e.xreplace(sub), "perturbed"), extra={"substitutions": sub})
 
 
-# Step 3: small angles
+# ---- Step 3: small angles ----
 _ANGLES = (_S.phi, _S.theta, _S.psi, _S.varphi, _S.alpha, _S.beta)
 
 
 def small_angle_expr(expr: sp.Expr, angles=_ANGLES) -> sp.Expr:
-    """Expand the trigonometric functions of ``steady + perturbation`` and
-    apply :math:`\\cos\\varphi\\approx 1`, :math:`\\sin\\varphi\\approx\\varphi`,
-    :math:`\\tan\\varphi\\approx\\varphi` to the perturbation angles."""
+    """Expand the trigonometric functions of ``steady + perturbation`` and apply :math:`\\cos\\varphi\\approx 1`,
+    :math:`\\sin\\varphi\\approx\\varphi`, :math:`\\tan\\varphi\\approx\\varphi` to the perturbation angles."""
     angles = tuple(angles)
 
     def has_angle(e):
-        return (
-            isinstance(e, (sp.sin, sp.cos, sp.tan))
-            and e.args[0].is_Add
-            and any(a in e.args[0].free_symbols for a in angles)
-        )
+        trig = isinstance(e, (sp.sin, sp.cos, sp.tan))
+        return trig and e.args[0].is_Add and any(a in e.args[0].free_symbols for a in angles)
 
-    expr = expr.replace(has_angle, lambda e: sp.expand_trig(e))
-    approx = {}
-    for a in angles:
-        approx.update({sp.sin(a): a, sp.cos(a): sp.Integer(1), sp.tan(a): a})
+    expr = expr.replace(has_angle, sp.expand_trig)
+    approx = {f(a): v for a in angles for f, v in ((sp.sin, a), (sp.cos, sp.Integer(1)), (sp.tan, a))}
     return expr.xreplace(approx)
 
 
 def small_angle(step: Step) -> Step:
-    """Step 3: the small-angle approximations of the perturbations.
-
-    ``extra["identities"]`` holds the three identities applied to a generic
-    angle :math:`\\varphi_s + \\varphi`.
-    """
+    """Step 3: the small-angle approximations of the perturbations; ``extra["identities"]`` holds the three
+    identities applied to a generic angle :math:`\\varphi_s + \\varphi`."""
     out = step.map(small_angle_expr, "small_angle")
     a = _S.varphis + _S.varphi
-    identities = {
-        name: _eq(f(a), small_angle_expr(f(a))) for name, f in (("sin", sp.sin), ("cos", sp.cos), ("tan", sp.tan))
-    }
+    identities = {f.__name__: _eq(f(a), small_angle_expr(f(a))) for f in (sp.sin, sp.cos, sp.tan)}
     return replace(out, extra={"identities": identities})
 
 
-# Step 4: linearisation with a bookkeeping parameter
+# ---- Step 4: linearisation with a bookkeeping parameter ----
 _EPS_SUB = {x: _S.eps * x for x in PERTURBATIONS}
 
 #: Variables by which linear equations are collected for display.
@@ -336,10 +272,8 @@ _COLLECT = [getattr(_S, n + "dot") for n in (*_MOTION, "alpha", "beta")] + [
 
 def tidy(expr: sp.Expr) -> sp.Expr:
     """A linear expression collected by the motion variables, each coefficient tidied (``1 + tan²`` as ``1/cos²``)."""
-    expr = sp.expand(expr)
-    parts = sp.collect(expr, _COLLECT, evaluate=False)
     out = []
-    for var, coeff in parts.items():
+    for var, coeff in sp.collect(sp.expand(expr), _COLLECT, evaluate=False).items():
         for t in coeff.atoms(sp.tan):  # 1 + tan**2 from linearising tan: 1/cos**2
             coeff = sp.expand(coeff.subs(t**2, 1 / sp.cos(t.args[0]) ** 2 - 1))
         out.append(sp.factor_terms(coeff) * var)
@@ -347,8 +281,8 @@ def tidy(expr: sp.Expr) -> sp.Expr:
 
 
 def linearise_expr(expr: sp.Expr, order: int = 1) -> sp.Expr:
-    """The ``order``-th power of epsilon in ``expr`` with every perturbation
-    multiplied by epsilon (``order=0``: the steady part)."""
+    """The ``order``-th power of epsilon in ``expr`` with every perturbation multiplied by epsilon (``order=0``: the
+    steady part)."""
     scaled = expr.xreplace(_EPS_SUB)
     if order == 0:
         return scaled.subs(_S.eps, 0)
@@ -356,8 +290,8 @@ def linearise_expr(expr: sp.Expr, order: int = 1) -> sp.Expr:
 
 
 def linearise(step: Step) -> Step:
-    """Step 4: the first-order part of every equation (``equations``); the zeroth-order part,
-    which the steady state satisfies, goes to ``steady``."""
+    """Step 4: the first-order part of every equation (``equations``); the zeroth-order part, which the steady state
+    satisfies, goes to ``steady``."""
     eqs, steady = {}, {}
     for k, e in step.equations.items():
         steady[k] = _eq(linearise_expr(e.lhs, 0), linearise_expr(e.rhs, 0))
@@ -365,7 +299,7 @@ def linearise(step: Step) -> Step:
     return Step("linear", eqs, steady=steady)
 
 
-# Step 5: wings-level straight flight, stability axes
+# ---- Step 5: wings-level straight flight, stability axes ----
 #: Straight, wings-level steady flight.
 WINGS_LEVEL = {_S.Vs: 0, _S.phis: 0, _S.Ps: 0, _S.Qs: 0, _S.Rs: 0, _S.phidots: 0, _S.thetadots: 0, _S.psidots: 0}
 #: Stability axes: x along the steady velocity.
@@ -395,24 +329,18 @@ def stability_axes(step: Step) -> Step:
     return _substituted(step, STABILITY_AXES, "stability_axes")
 
 
-# Step 6: dimensional derivatives and the state-space form
+# ---- Step 6: dimensional derivatives and the state-space form ----
 def wind_axes() -> dict:
     """Linearised stability-axis velocity components in terms of speed, α and β.
 
-    Returns the equations ``{"U_s", "u", "v", "w"}``: :math:`U_s = (V_{TAS})_s`,
-    :math:`u = \\Delta V_{TAS}`, :math:`v = (V_{TAS})_s\\beta`, :math:`w = (V_{TAS})_s\\alpha`.
+    Returns the equations ``{"U_s", "u", "v", "w"}``: :math:`U_s = (V_{TAS})_s`, :math:`u = \\Delta V_{TAS}`,
+    :math:`v = (V_{TAS})_s\\beta`, :math:`w = (V_{TAS})_s\\alpha`.
     """
     s = _S
-    vt = s.VTASs + s.dVTAS
-    comps = {
-        "u": vt * sp.cos(s.alpha) * sp.cos(s.beta),
-        "v": vt * sp.sin(s.beta),
-        "w": vt * sp.sin(s.alpha) * sp.cos(s.beta),
-    }
+    vt, cb = s.VTASs + s.dVTAS, sp.cos(s.beta)
+    comps = {"u": vt * sp.cos(s.alpha) * cb, "v": vt * sp.sin(s.beta), "w": vt * sp.sin(s.alpha) * cb}
     out = {"U_s": _eq(s.Us, linearise_expr(comps["u"], 0))}
-    for k in ("u", "v", "w"):
-        out[k] = _eq(getattr(s, k), linearise_expr(comps[k], 1))
-    return out
+    return out | {k: _eq(getattr(s, k), linearise_expr(c, 1)) for k, c in comps.items()}
 
 
 def force_model() -> dict:
@@ -425,12 +353,10 @@ def force_model() -> dict:
     """
     s, d = _S, _D
 
-    def lin(prefix, terms):
-        """The derivatives ``prefix + key`` that the data have, times their variables."""
+    def lin(prefix, terms):  # the derivatives prefix + key that the data have, times their variables
         return sp.Add(*[d[prefix + key] * getattr(s, key) for key in terms if prefix + key in d])
 
-    lon = ("u", "alpha", "alphadot", "q", "de", "ih")
-    lat = ("beta", "p", "r", "da", "dr")
+    lon, lat = ("u", "alpha", "alphadot", "q", "de", "ih"), ("beta", "p", "r", "da", "dr")
     return {
         s.xA: s.m * lin("X", lon),
         s.zA: s.m * lin("Z", lon),
@@ -490,33 +416,16 @@ class StateSpaceForm:
         if any(self.A[k, i] != 0 for k in keep):
             raise ValueError(f"other states depend on {state}: it cannot be dropped")
         key = list(self.equations)[i]
-        sub = lambda M, cols=True: sp.ImmutableMatrix(M.extract(keep, keep if cols else list(range(M.shape[1]))))  # noqa: E731
-        return StateSpaceForm(
-            self.name,
-            {k: v for k, v in self.equations.items() if k != key},
-            tuple(self.states[k] for k in keep),
-            self.inputs,
-            tuple(self.state_names[k] for k in keep),
-            self.input_names,
-            sub(self.E),
-            sub(self.A_prime),
-            sub(self.B_prime, False),
-            sub(self.A),
-            sub(self.B, False),
-        )
+        equations = {k: v for k, v in self.equations.items() if k != key}
+        states, names = (tuple(x[k] for k in keep) for x in (self.states, self.state_names))
+        mats = {}
+        for m in ("E", "A_prime", "B_prime", "A", "B"):  # B and B_prime keep all their columns (the inputs)
+            M = getattr(self, m)
+            mats[m] = sp.ImmutableMatrix(M.extract(keep, list(range(M.shape[1])) if m[0] == "B" else keep))
+        return replace(self, equations=equations, states=states, state_names=names, **mats)
 
 
-_RATE = {
-    _S.u: _S.udot,
-    _S.alpha: _S.alphadot,
-    _S.q: _S.qdot,
-    _S.theta: _S.thetadot,
-    _S.beta: _S.betadot,
-    _S.p: _S.pdot,
-    _S.r: _S.rdot,
-    _S.phi: _S.phidot,
-    _S.psi: _S.psidot,
-}
+_RATE = {getattr(_S, n): getattr(_S, n + "dot") for n in ("u", "alpha", "q", "theta", "beta", "p", "r", "phi", "psi")}
 
 
 def _grouped(e):
@@ -544,8 +453,7 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     ----------
     name : str
     equations : dict
-        Key -> ``sympy.Eq``, one per state, linear in the states, their rates
-        and the inputs.
+        Key -> ``sympy.Eq``, one per state, linear in the states, their rates and the inputs.
     states, inputs : sequence of sympy.Symbol
     state_names, input_names : sequence of str
     tidy : callable, optional
@@ -554,21 +462,18 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     Returns
     -------
     StateSpaceForm
-        :math:`E` is the Jacobian of ``lhs - rhs`` by the rates, :math:`A'` and :math:`B'` minus its
-        Jacobians by the states and inputs.  ``AssertionError`` if the equations are not linear.
+        :math:`E` is the Jacobian of ``lhs - rhs`` by the rates, :math:`A'` and :math:`B'` minus its Jacobians by the
+        states and inputs.  ``AssertionError`` if the equations are not linear.
     """
     tidy = tidy or _grouped
     rates = [_RATE[x] for x in states]
     res = sp.Matrix([residual(e) for e in equations.values()])
-    E = res.jacobian(rates)
-    Ap = -res.jacobian(states)
-    Bp = -res.jacobian(inputs)
+    E, Ap, Bp = res.jacobian(rates), -res.jacobian(states), -res.jacobian(inputs)
     check = sp.expand(res - (E * sp.Matrix(rates) - Ap * sp.Matrix(states) - Bp * sp.Matrix(inputs)))
     if any(c != 0 for c in check):
         raise AssertionError(f"{name}: the equations are not linear in the states and inputs")
     Einv = E.inv()
-    A = (Einv * Ap).applyfunc(tidy)
-    B = (Einv * Bp).applyfunc(tidy)
+    A, B = (Einv * Ap).applyfunc(tidy), (Einv * Bp).applyfunc(tidy)
     matrices = map(sp.ImmutableMatrix, (E, Ap, Bp, A, B))
     return StateSpaceForm(name, equations, *map(tuple, (states, inputs, state_names, input_names)), *matrices)
 
@@ -584,35 +489,27 @@ def state_space(step: Step) -> dict:
     Returns
     -------
     dict
-        ``"equations"``: the scalar equations (forces divided by :math:`m`, moments by the inertia of
-        their axis, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`, kinematics solved for
-        the Euler rates); ``"longitudinal"``, ``"lateral"``: :class:`StateSpaceForm` (the lateral
-        one with the heading ψ); ``"substitutions"``; ``"wind_axes"`` (``wind_axes``).
+        ``"equations"``: the scalar equations (forces divided by :math:`m`, moments by the inertia of their axis,
+        :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`, kinematics solved for the Euler rates);
+        ``"longitudinal"``, ``"lateral"``: :class:`StateSpaceForm` (the lateral one with the heading ψ);
+        ``"substitutions"``; ``"wind_axes"`` (``wind_axes``).
     """
     s = _S
     wind = wind_axes()
-    sub = {
-        **force_model(),
-        s.w: wind["w"].rhs.subs(s.VTASs, s.Us),
-        s.v: wind["v"].rhs.subs(s.VTASs, s.Us),
-        s.wdot: s.Us * s.alphadot,
-        s.vdot: s.Us * s.betadot,
-    }
+    sub = force_model() | {getattr(s, k): wind[k].rhs.subs(s.VTASs, s.Us) for k in "wv"}
+    sub |= {s.wdot: s.Us * s.alphadot, s.vdot: s.Us * s.betadot}
     eqs = {}
     norm = {"X": s.m, "Y": s.m, "Z": s.m, "L": s.Ixx, "M": s.Iyy, "N": s.Izz}
     ixz = {"L": s.A1 * s.Ixx, "N": s.B1 * s.Izz}
     for k in NEWTON_KEYS:
-        e = step[k]
-        lhs = sp.expand(e.lhs.xreplace(sub) / norm[k])
-        rhs = sp.expand(e.rhs.xreplace(sub) / norm[k])
+        lhs, rhs = (sp.expand(side.xreplace(sub) / norm[k]) for side in (step[k].lhs, step[k].rhs))
         if k in ixz:
             lhs, rhs = lhs.subs(s.Ixz, ixz[k]), rhs.subs(s.Ixz, ixz[k])
         eqs[k] = _eq(tidy(lhs), tidy(rhs))
     # kinematics solved for the Euler rates
     kin = sp.solve([residual(step[k]) for k in "pqr"], [s.phidot, s.thetadot, s.psidot], dict=True)[0]
     for k, var in (("theta", s.thetadot), ("phi", s.phidot), ("psi", s.psidot)):
-        rhs = sp.expand(sp.trigsimp(kin[var]))
-        eqs[k] = _eq(var, tidy(rhs))
+        eqs[k] = _eq(var, tidy(sp.expand(sp.trigsimp(kin[var]))))
 
     def form(name, keys, states, inputs, tidy):
         symbols = [tuple(getattr(s, n) for n in names) for names in (states, inputs)]
@@ -623,7 +520,7 @@ def state_space(step: Step) -> dict:
     return {"equations": eqs, "longitudinal": lon, "lateral": lat, "substitutions": sub, "wind_axes": wind}
 
 
-# The whole derivation
+# ---- The whole derivation ----
 @dataclass(frozen=True)
 class Derivation:
     """The result of :func:`derive`: every step and the two state-space forms.
@@ -637,8 +534,8 @@ class Derivation:
     longitudinal : StateSpaceForm
         States :math:`[u, \\alpha, q, \\theta]`, inputs :math:`[\\delta_e, i_h]`.
     lateral : StateSpaceForm
-        States :math:`[\\beta, p, r, \\phi, \\psi]`, inputs :math:`[\\delta_a, \\delta_r]`;
-        ``lateral.drop("psi")`` the four-state model.
+        States :math:`[\\beta, p, r, \\phi, \\psi]`, inputs :math:`[\\delta_a, \\delta_r]`; ``lateral.drop("psi")``
+        the four-state model.
     force_model, wind_axes : dict
         The substitutions of step 6.
     """
@@ -681,38 +578,17 @@ def derive() -> Derivation:
     >>> d.longitudinal.A[0, 3]
     -g*cos(theta_s)
     """
-    ne = newton_euler()
-    pert = perturb(ne)
-    small = small_angle(pert)
-    lin = linearise(small)
-    wl = wings_level(lin)
-    sa = stability_axes(wl)
-    ss = state_space(sa)
-    return Derivation(
-        ne, pert, small, lin, wl, sa, ss["equations"], ss["longitudinal"], ss["lateral"], force_model(), ss["wind_axes"]
-    )
+    steps = [newton_euler()]
+    for f in (perturb, small_angle, linearise, wings_level, stability_axes):
+        steps.append(f(steps[-1]))
+    ss = state_space(steps[-1])
+    return Derivation(*steps, ss["equations"], ss["longitudinal"], ss["lateral"], force_model(), ss["wind_axes"])
 
 
-# Comparing equations
+# ---- Comparing equations ----
 def residual(eq: sp.Eq) -> sp.Expr:
     """``lhs - rhs`` of an equation."""
     return eq.lhs - eq.rhs
-
-
-def _numerically_nonzero(expr: sp.Expr) -> bool:
-    """True if ``expr`` is clearly non-zero at one of two fixed sample points (False proves nothing)."""
-    syms = sorted(expr.free_symbols, key=lambda x: x.name)
-    for k in range(2):
-        point = {x: sp.Rational(3 + 2 * k, 7) + sp.Rational(i % 11, 13) for i, x in enumerate(syms)}
-        try:
-            value = complex(expr.xreplace(point).evalf(30))
-        except (TypeError, ValueError, ZeroDivisionError):
-            return False
-        if value != value or abs(value) == float("inf"):
-            return False
-        if abs(value) > 1e-20:
-            return True
-    return False
 
 
 def is_zero(expr: sp.Expr) -> bool:
@@ -723,41 +599,33 @@ def is_zero(expr: sp.Expr) -> bool:
     expr = sp.expand(expr)
     if expr == 0:
         return True
-    if _numerically_nonzero(expr):
-        return False
+    # clearly non-zero at one of two fixed sample points: not zero (a value near zero proves nothing)
+    syms = sorted(expr.free_symbols, key=lambda x: x.name)
+    for k in range(2):
+        point = {x: sp.Rational(3 + 2 * k, 7) + sp.Rational(i % 11, 13) for i, x in enumerate(syms)}
+        try:
+            value = complex(expr.xreplace(point).evalf(30))
+        except (TypeError, ValueError, ZeroDivisionError):
+            break
+        if value != value or abs(value) == float("inf"):
+            break
+        if abs(value) > 1e-20:
+            return False
     expr = expr.replace(sp.tan, lambda a: sp.sin(a) / sp.cos(a))
     num = sp.expand(sp.numer(sp.together(expr)))
-    if num == 0:
-        return True
-    num = sp.expand(sp.expand_trig(num))
-    if num == 0:
-        return True
-    return sp.simplify(num) == 0
+    if num != 0:
+        num = sp.expand(sp.expand_trig(num))
+    return num == 0 or sp.simplify(num) == 0
 
 
-# Dimensions
-_KG, _M, _SEC = sp.symbols("kg m s", positive=True)
-
-
+# ---- Dimensions ----
 def _units() -> dict:
     s = _S
-    kg, m_, sec = _KG, _M, _SEC
+    kg, m_, sec = sp.symbols("kg m s", positive=True)
     speed, acc, rate, rate_dot = m_ / sec, m_ / sec**2, 1 / sec, 1 / sec**2
     force, moment, inertia = kg * m_ / sec**2, kg * m_**2 / sec**2, kg * m_**2
-    u = {
-        s.m: kg,
-        s.g: acc,
-        s.Ixx: inertia,
-        s.Iyy: inertia,
-        s.Izz: inertia,
-        s.Ixz: inertia,
-        s.A1: 1,
-        s.B1: 1,
-        s.eps: 1,
-        s.VTAS: speed,
-        s.VTASs: speed,
-        s.dVTAS: speed,
-    }
+    u = {s.m: kg, s.g: acc, s.Ixx: inertia, s.Iyy: inertia, s.Izz: inertia, s.Ixz: inertia}
+    u |= {s.A1: 1, s.B1: 1, s.eps: 1, s.VTAS: speed, s.VTASs: speed, s.dVTAS: speed}
     for names, unit, unit_dot in (("UVW", speed, acc), ("PQR", rate, rate_dot)):
         for n in names:
             u[getattr(s, n)] = u[getattr(s, n + "s")] = u[getattr(s, n.lower())] = unit
@@ -769,13 +637,10 @@ def _units() -> dict:
         for f in names:
             for k in "AT":
                 u[getattr(s, f + k)] = u[getattr(s, f + k + "s")] = u[getattr(s, f.lower() + k)] = unit
-    for x in (s.alpha, s.beta, s.de, s.ih, s.da, s.dr, s.varphi, s.varphis):
-        u[x] = 1
+    u |= dict.fromkeys((s.alpha, s.beta, s.de, s.ih, s.da, s.dr, s.varphi, s.varphis), 1)
     u[s.alphadot] = u[s.betadot] = rate
     loc = {"m": m_, "s": sec}
-    for key, text in UNITS.items():
-        u[_D[key]] = sp.sympify(text.replace("^", "**").replace(" ", "*"), locals=loc)
-    return u
+    return u | {_D[k]: sp.sympify(t.replace("^", "**").replace(" ", "*"), locals=loc) for k, t in UNITS.items()}
 
 
 _UNITS = _units()
@@ -790,8 +655,7 @@ def _unit(expr: sp.Expr):
             raise KeyError(f"no unit known for {expr}")
         return sp.sympify(_UNITS[expr]), True
     if isinstance(expr, sp.Function):  # sin, cos, tan of angles
-        ok = all(_unit(a)[1] and _unit(a)[0] == 1 for a in expr.args)
-        return sp.Integer(1), ok
+        return sp.Integer(1), all(_unit(a)[1] and _unit(a)[0] == 1 for a in expr.args)
     if expr.is_Pow:
         u, ok = _unit(expr.base)
         return u**expr.exp, ok and _unit(expr.exp)[0] == 1
@@ -804,42 +668,38 @@ def _unit(expr: sp.Expr):
     if expr.is_Add:
         units = [_unit(a) for a in expr.args]
         first = units[0][0]
-        ok = all(o for _, o in units) and all(u / first == 1 for u, _ in units)
-        return first, ok
+        return first, all(o for _, o in units) and all(u / first == 1 for u, _ in units)
     raise TypeError(f"cannot find the unit of {expr!r}")
 
 
 def unit_of(term: sp.Expr) -> sp.Expr:
     """SI unit of a term, as a monomial in the symbols ``kg, m, s``.
 
-    Numbers and functions (sin, cos, tan) count as 1; a sum inside a term has the unit of its first
-    addend (see :func:`dimensionally_consistent`).
+    Numbers and functions (sin, cos, tan) count as 1; a sum inside a term has the unit of its first addend (see
+    :func:`dimensionally_consistent`).
     """
     return _unit(term)[0]
 
 
 def term_units(eq: sp.Eq) -> list:
     """``(term, unit)`` for every term of ``lhs - rhs`` (expanded)."""
-    terms = sp.Add.make_args(sp.expand(residual(eq)))
-    return [(t, unit_of(t)) for t in terms if t != 0]
+    return [(t, unit_of(t)) for t in sp.Add.make_args(sp.expand(residual(eq))) if t != 0]
 
 
 def dimensionally_consistent(eq: sp.Eq) -> bool:
-    """True if every term of the equation has the same SI unit, and so has
-    every addend of every sum inside a term (a denominator, say)."""
+    """True if every term of the equation has the same SI unit, and so has every addend of every sum inside a term
+    (a denominator, say)."""
     found = [_unit(t) for t in sp.Add.make_args(sp.expand(residual(eq))) if t != 0]
-    if not all(ok for _, ok in found):
-        return False
-    return len({str(u) for u, _ in found}) <= 1
+    return all(ok for _, ok in found) and len({str(u) for u, _ in found}) <= 1
 
 
-# Numbers
+# ---- Numbers ----
 def numeric_values(aircraft: Aircraft) -> dict:
     """Symbol -> float for one aircraft (SI; inertias in stability axes).
 
-    :math:`U_s = (V_{TAS})_s = V_{TAS}` the speed ``V``, :math:`\\theta_s` the flight-path angle
-    ``gamma``, :math:`W_s = 0`, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`; the
-    derivatives from :func:`flightdyn.derivatives.dimensional_derivatives`.
+    :math:`U_s = (V_{TAS})_s = V_{TAS}` the speed ``V``, :math:`\\theta_s` the flight-path angle ``gamma``,
+    :math:`W_s = 0`, :math:`A_1 = I_{xz}/I_{xx}`, :math:`B_1 = I_{xz}/I_{zz}`; the derivatives from
+    :func:`flightdyn.derivatives.dimensional_derivatives`.
     """
     s = _S
     d = dimensional_derivatives(aircraft)
@@ -848,9 +708,7 @@ def numeric_values(aircraft: Aircraft) -> dict:
         **{_D[k]: float(v) for k, v in d.items()},
         s.m: float(aircraft.m),
         s.g: float(aircraft.g),
-        s.Us: float(aircraft.V),
-        s.VTASs: float(aircraft.V),
-        s.VTAS: float(aircraft.V),
+        **dict.fromkeys((s.Us, s.VTASs, s.VTAS), float(aircraft.V)),
         s.Ws: 0.0,
         s.thetas: float(aircraft.theta1),
         **{getattr(s, k): float(inertia[k]) for k in ("Ixx", "Iyy", "Izz", "Ixz")},
@@ -876,8 +734,8 @@ def evaluate(obj, aircraft: Aircraft):
     Returns
     -------
     numpy.ndarray, float, SimpleNamespace or dict
-        A matrix gives an array, an expression a float; a :class:`StateSpaceForm` a namespace with
-        arrays ``E, A_prime, B_prime, A, B`` and the names ``states, inputs``; a :class:`Derivation`
+        A matrix gives an array, an expression a float; a :class:`StateSpaceForm` a namespace with arrays
+        ``E, A_prime, B_prime, A, B`` and the names ``states, inputs``; a :class:`Derivation`
         ``{"longitudinal": ..., "lateral": ...}`` of such namespaces.
 
     Raises
@@ -888,11 +746,8 @@ def evaluate(obj, aircraft: Aircraft):
     if isinstance(obj, Derivation):
         return {"longitudinal": evaluate(obj.longitudinal, aircraft), "lateral": evaluate(obj.lateral, aircraft)}
     if isinstance(obj, StateSpaceForm):
-        return SimpleNamespace(
-            **{k: evaluate(getattr(obj, k), aircraft) for k in ("E", "A_prime", "B_prime", "A", "B")},
-            states=obj.state_names,
-            inputs=obj.input_names,
-        )
+        arrays = {k: evaluate(getattr(obj, k), aircraft) for k in ("E", "A_prime", "B_prime", "A", "B")}
+        return SimpleNamespace(**arrays, states=obj.state_names, inputs=obj.input_names)
     vals = numeric_values(aircraft)
     if isinstance(obj, sp.MatrixBase):
         syms, f = _lambdified(sp.ImmutableMatrix(obj))

@@ -1,10 +1,8 @@
 """Dimensional stability and control derivatives, in stability axes.
 
-Each is the linear or angular acceleration per unit change of one motion or
-control variable: the coefficients of an :class:`~flightdyn.aircraft.Aircraft`
-times dynamic pressure, area and lengths, over the mass or the stability-axis
-moment of inertia (:func:`stability_inertia`).  Formulas of Roskam, Part I,
-Tables 5.1 and 5.4.
+Each is the linear or angular acceleration per unit change of one motion or control variable: the coefficients of an
+:class:`~flightdyn.aircraft.Aircraft` times dynamic pressure, area and lengths, over the mass or the stability-axis
+moment of inertia (:func:`stability_inertia`).  Formulas of Roskam, Part I, Tables 5.1 and 5.4.
 """
 
 from __future__ import annotations
@@ -22,47 +20,16 @@ __all__ = [
     "primed_derivatives",
 ]  # fmt: skip
 
-#: SI units of every dimensional derivative (states u [m/s], alpha, beta [rad],
-#: p, q, r [rad/s], controls [rad]).
-UNITS: Mapping[str, str] = MappingProxyType(
-    {
-        "Xu": "1/s",
-        "XTu": "1/s",
-        "Xalpha": "m/s^2",
-        "Xde": "m/s^2",
-        "Xih": "m/s^2",
-        "Zu": "1/s",
-        "Zalpha": "m/s^2",
-        "Zalphadot": "m/s",
-        "Zq": "m/s",
-        "Zde": "m/s^2",
-        "Zih": "m/s^2",
-        "Mu": "1/(m s)",
-        "MTu": "1/(m s)",
-        "Malpha": "1/s^2",
-        "MTalpha": "1/s^2",
-        "Malphadot": "1/s",
-        "Mq": "1/s",
-        "Mde": "1/s^2",
-        "Mih": "1/s^2",
-        "Ybeta": "m/s^2",
-        "Yp": "m/s",
-        "Yr": "m/s",
-        "Yda": "m/s^2",
-        "Ydr": "m/s^2",
-        "Lbeta": "1/s^2",
-        "Lp": "1/s",
-        "Lr": "1/s",
-        "Lda": "1/s^2",
-        "Ldr": "1/s^2",
-        "Nbeta": "1/s^2",
-        "NTbeta": "1/s^2",
-        "Np": "1/s",
-        "Nr": "1/s",
-        "Nda": "1/s^2",
-        "Ndr": "1/s^2",
-    }
-)
+#: SI units of every dimensional derivative (states u [m/s], alpha, beta [rad], p, q, r [rad/s], controls [rad]).
+UNITS: Mapping[str, str] = MappingProxyType({
+    "Xu": "1/s", "XTu": "1/s", "Xalpha": "m/s^2", "Xde": "m/s^2", "Xih": "m/s^2",
+    "Zu": "1/s", "Zalpha": "m/s^2", "Zalphadot": "m/s", "Zq": "m/s", "Zde": "m/s^2", "Zih": "m/s^2",
+    "Mu": "1/(m s)", "MTu": "1/(m s)", "Malpha": "1/s^2", "MTalpha": "1/s^2", "Malphadot": "1/s", "Mq": "1/s",
+    "Mde": "1/s^2", "Mih": "1/s^2",
+    "Ybeta": "m/s^2", "Yp": "m/s", "Yr": "m/s", "Yda": "m/s^2", "Ydr": "m/s^2",
+    "Lbeta": "1/s^2", "Lp": "1/s", "Lr": "1/s", "Lda": "1/s^2", "Ldr": "1/s^2",
+    "Nbeta": "1/s^2", "NTbeta": "1/s^2", "Np": "1/s", "Nr": "1/s", "Nda": "1/s^2", "Ndr": "1/s^2",
+})  # fmt: skip
 #: LaTeX symbol of every dimensional derivative: ``XTu`` -> ``X_{T_u}`` (:func:`flightdyn.notation.derivative_latex`).
 LATEX: Mapping[str, str] = MappingProxyType({k: derivative_latex(k) for k in UNITS})
 LONGITUDINAL = tuple(k for k in UNITS if k[0] in "XZM")
@@ -79,8 +46,7 @@ def inertia_rotation(Ixx: float, Izz: float, Ixz: float, angle: float) -> tuple[
         I_{zz}' = I_{xx}\\sin^2\\alpha + I_{zz}\\cos^2\\alpha + I_{xz}\\sin 2\\alpha,\\quad
         I_{xz}' = \\tfrac12 (I_{xx} - I_{zz})\\sin 2\\alpha + I_{xz}\\cos 2\\alpha .
 
-    ``Iyy`` is unchanged.  Returns ``(Ixx', Izz', Ixz')``; the arguments may be
-    arrays (they broadcast).
+    ``Iyy`` is unchanged.  Returns ``(Ixx', Izz', Ixz')``; the arguments may be arrays (they broadcast).
     """
     c, s = np.cos(angle), np.sin(angle)
     s2, c2 = np.sin(2 * angle), np.cos(2 * angle)
@@ -94,14 +60,12 @@ def inertia_rotation(Ixx: float, Izz: float, Ixz: float, angle: float) -> tuple[
 def stability_inertia(ac: AircraftData) -> dict[str, float]:
     """Moments and product of inertia in stability axes, kg m².
 
-    If the data give body-axis inertias (``mass.axes = "body"``) they are
-    rotated through the steady angle of attack ``alpha``; otherwise they are
-    returned as given.
+    If the data give body-axis inertias (``mass.axes = "body"``) they are rotated through the steady angle of attack
+    ``alpha``; otherwise they are returned as given.
     """
+    ixx, izz, ixz = ac.Ixx, ac.Izz, ac.Ixz
     if ac.axes == "body":
-        ixx, izz, ixz = inertia_rotation(ac.Ixx, ac.Izz, ac.Ixz, ac.alpha)
-    else:
-        ixx, izz, ixz = ac.Ixx, ac.Izz, ac.Ixz
+        ixx, izz, ixz = inertia_rotation(ixx, izz, ixz, ac.alpha)
     return {"Ixx": ixx, "Iyy": ac.Iyy, "Izz": izz, "Ixz": ixz}
 
 
@@ -111,20 +75,13 @@ def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
     Parameters
     ----------
     ac : AircraftData
-        An :class:`~flightdyn.aircraft.Aircraft`, or a
-        :class:`~flightdyn.sweep.BatchAircraft` (then every value is an array
-        over the cases).
+        An :class:`~flightdyn.aircraft.Aircraft`, or a :class:`~flightdyn.sweep.BatchAircraft` (then every value is an
+        array over the cases).
 
     Returns
     -------
     dict
-        Name -> value; units in :data:`UNITS`.  ``XTu``, ``MTu``,
-        ``MTalpha`` and ``NTbeta`` are the thrust terms.
-
-    Notes
-    -----
-    For example :math:`X_u = -\\bar q S (C_{D_u} + 2C_{D_1})/(m U_1)`,
-    :math:`M_q = \\bar q S \\bar c^2 C_{m_q}/(2 I_{yy} U_1)`.
+        Name -> value; units in :data:`UNITS`.  ``XTu``, ``MTu``, ``MTalpha`` and ``NTbeta`` are the thrust terms.
     """
     q, S, c, b, m, U = ac.qbar, ac.S, ac.cbar, ac.b, ac.m, ac.V
     inertia = stability_inertia(ac)
@@ -175,8 +132,7 @@ def dimensional_derivatives(ac: AircraftData) -> dict[str, float]:
 def primed_derivatives(ac: AircraftData) -> dict[str, float]:
     """Rolling and yawing derivatives with the product of inertia folded in.
 
-    With ``A1 = Ixz/Ixx`` and ``B1 = Ixz/Izz`` in stability axes, for each
-    variable ``x``
+    With ``A1 = Ixz/Ixx`` and ``B1 = Ixz/Izz`` in stability axes, for each variable ``x``
 
     .. math::
         L_x' = \\frac{L_x + A_1 N_x}{1 - A_1 B_1},\\qquad
@@ -185,13 +141,12 @@ def primed_derivatives(ac: AircraftData) -> dict[str, float]:
     Returns
     -------
     dict
-        ``"Lbeta", "Lp", "Lr", "Lda", "Ldr"`` and the ``N`` counterparts,
-        primed, SI units; ``Nbeta`` includes the thrust term ``NTbeta``.
+        ``"Lbeta", "Lp", "Lr", "Lda", "Ldr"`` and the ``N`` counterparts, primed, SI units; ``Nbeta`` includes the
+        thrust term ``NTbeta``.
     """
     d = dimensional_derivatives(ac)
     inertia = stability_inertia(ac)
-    A1 = inertia["Ixz"] / inertia["Ixx"]
-    B1 = inertia["Ixz"] / inertia["Izz"]
+    A1, B1 = inertia["Ixz"] / inertia["Ixx"], inertia["Ixz"] / inertia["Izz"]
     den = 1.0 - A1 * B1
     out = {}
     for x in ("beta", "p", "r", "da", "dr"):

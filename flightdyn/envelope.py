@@ -32,8 +32,7 @@ class Condition:
     phase: str
 
 
-#: Three bundled data sets (approach, cruise, high cruise) as flight conditions, by data set name,
-#: in order of altitude.
+#: Three bundled data sets (approach, cruise, high cruise) as flight conditions, by data set name, in order of altitude.
 CONDITIONS: Mapping[str, Condition] = MappingProxyType(
     {
         c.name: c
@@ -53,8 +52,7 @@ UNRATED_CODE = 0
 def sweep_levels(res: SweepResult, nalpha, category: str, klass: str = "III") -> dict[str, np.ndarray]:
     """The MIL-F-8785C level of each mode in every case of a sweep.
 
-    Each case's modes (:meth:`~flightdyn.sweep.SweepResult.modes_at`) are rated by
-    :func:`flightdyn.handling.levels`.
+    Each case's modes (:meth:`~flightdyn.sweep.SweepResult.modes_at`) are rated by :func:`flightdyn.handling.levels`.
 
     Parameters
     ----------
@@ -89,16 +87,12 @@ class LevelMap:
     condition : Condition
     aircraft : Aircraft
         The data set at its own loading.
-    cg : numpy.ndarray
-        Centre-of-gravity positions, fraction of :math:`\\bar c` (first axis of the grid).
-    m : numpy.ndarray
-        Masses, kg (second axis).
+    cg, m : numpy.ndarray
+        Centre-of-gravity positions, fraction of :math:`\\bar c` (first axis of the grid); masses, kg (second axis).
     result : SweepResult
         The sweep, shape ``(len(cg), len(m))``.
-    levels : dict
-        :func:`sweep_levels`.
-    changes : dict
-        The data changes of every case (:func:`flightdyn.equilibrium.loading`).
+    levels, changes : dict
+        :func:`sweep_levels`; the data changes of every case (:func:`flightdyn.equilibrium.loading`).
     """
 
     condition: Condition
@@ -122,10 +116,8 @@ def level_map(name: str, cg: Sequence[float], m: Sequence[float], category: str 
     ----------
     name : str
         A key of :data:`CONDITIONS` (or any data set, then ``category`` is needed).
-    cg : sequence of float
-        Centre-of-gravity positions, fraction of :math:`\\bar c`.
-    m : sequence of float
-        Masses, kg.
+    cg, m : sequence of float
+        Centre-of-gravity positions, fraction of :math:`\\bar c`; masses, kg.
     category : {"A", "B", "C"}, optional
         The flight-phase category; by default the condition's.
 
@@ -142,18 +134,14 @@ def level_map(name: str, cg: Sequence[float], m: Sequence[float], category: str 
     from . import load
 
     cond = CONDITIONS.get(name)
-    if category is None:
-        if cond is None:
-            raise ValueError(f"{name!r} is not one of the conditions {', '.join(CONDITIONS)}: give the category")
-        category = cond.category
-    if cond is None:
-        cond = Condition(name, name, category, "")
+    if category is None and cond is None:
+        raise ValueError(f"{name!r} is not one of the conditions {', '.join(CONDITIONS)}: give the category")
+    category = cond.category if category is None else category
+    cond = cond or Condition(name, name, category, "")
     ac = load(name)
-    cg = np.asarray(cg, dtype=float)
-    m = np.asarray(m, dtype=float)
+    cg, m = np.asarray(cg, dtype=float), np.asarray(m, dtype=float)
     changes = loading(ac, cg=cg[:, None], m=m[None, :])
     res = sweep(ac, **changes)
     batch = batch_aircraft(ac, **changes)
     klass = hq.aircraft_class(getattr(ac, "aircraft_class", ""))
-    levels = sweep_levels(res, hq.n_alpha(batch), category, klass)
-    return LevelMap(cond, ac, cg, m, res, levels, changes)
+    return LevelMap(cond, ac, cg, m, res, sweep_levels(res, hq.n_alpha(batch), category, klass), changes)

@@ -1,9 +1,8 @@
 """Linear state-space models of small-perturbation flight.
 
-Stability axes about straight, wings-level steady flight at speed :math:`U_1`
-and pitch attitude :math:`\\theta_1 = \\gamma_1`, with the derivatives of
-:mod:`flightdyn.derivatives`, in descriptor form :math:`E\\dot x = A' x + B' u`;
-:math:`A = E^{-1}A'`, :math:`B = E^{-1}B'`.
+Stability axes about straight, wings-level steady flight at speed :math:`U_1` and pitch attitude
+:math:`\\theta_1 = \\gamma_1`, with the derivatives of :mod:`flightdyn.derivatives`, in descriptor form
+:math:`E\\dot x = A' x + B' u`; :math:`A = E^{-1}A'`, :math:`B = E^{-1}B'`.
 
 Longitudinal, :math:`x = [u, \\alpha, q, \\theta]`, :math:`u = [\\delta_e, i_h]`:
 
@@ -15,9 +14,8 @@ Longitudinal, :math:`x = [u, \\alpha, q, \\theta]`, :math:`u = [\\delta_e, i_h]`
         + M_q q + M_{\\delta_e}\\delta_e\\\\
     \\dot\\theta &= q
 
-Lateral-directional, :math:`x = [\\beta, p, r, \\phi]` (and :math:`\\psi`),
-:math:`u = [\\delta_a, \\delta_r]`, with :math:`A_1 = I_{xz}/I_{xx}` and
-:math:`B_1 = I_{xz}/I_{zz}` in stability axes:
+Lateral-directional, :math:`x = [\\beta, p, r, \\phi]` (and :math:`\\psi`), :math:`u = [\\delta_a, \\delta_r]`, with
+:math:`A_1 = I_{xz}/I_{xx}` and :math:`B_1 = I_{xz}/I_{zz}` in stability axes:
 
 .. math::
     U_1\\dot\\beta &= Y_\\beta\\beta + Y_p p + (Y_r - U_1) r + g\\cos\\theta_1\\,\\phi + Y_\\delta\\delta\\\\
@@ -46,20 +44,9 @@ LONGITUDINAL_INPUTS = ("de", "ih")
 LATERAL_STATES = ("beta", "p", "r", "phi", "psi")
 LATERAL_INPUTS = ("da", "dr")
 STATE_UNITS = {
-    "u": "m/s",
-    "alpha": "rad",
-    "q": "rad/s",
-    "theta": "rad",
-    "beta": "rad",
-    "p": "rad/s",
-    "r": "rad/s",
-    "phi": "rad",
-    "psi": "rad",
-    "de": "rad",
-    "ih": "rad",
-    "da": "rad",
-    "dr": "rad",
-}
+    "u": "m/s", "alpha": "rad", "q": "rad/s", "theta": "rad", "beta": "rad", "p": "rad/s", "r": "rad/s", "phi": "rad",
+    "psi": "rad", "de": "rad", "ih": "rad", "da": "rad", "dr": "rad",
+}  # fmt: skip
 
 
 def _matrix(rows) -> np.ndarray:
@@ -71,8 +58,7 @@ def _matrix(rows) -> np.ndarray:
 def longitudinal_descriptor(ac: AircraftData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Longitudinal equations as ``(E, A', B')`` with ``E xdot = A' x + B' u``.
 
-    For a :class:`~flightdyn.sweep.BatchAircraft` the matrices are stacked,
-    shape ``(..., 4, 4)`` and ``(..., 4, 2)``.
+    For a :class:`~flightdyn.sweep.BatchAircraft` the matrices are stacked, shape ``(..., 4, 4)`` and ``(..., 4, 2)``.
     """
     d = dimensional_derivatives(ac)
     U, g, th = ac.V, ac.g, ac.theta1
@@ -92,14 +78,7 @@ def longitudinal_descriptor(ac: AircraftData) -> tuple[np.ndarray, np.ndarray, n
             [0.0, 0.0, 1.0, 0.0],
         ]
     )
-    Bp = _matrix(
-        [
-            [d["Xde"], d["Xih"]],
-            [d["Zde"], d["Zih"]],
-            [d["Mde"], d["Mih"]],
-            [0.0, 0.0],
-        ]
-    )
+    Bp = _matrix([[d[k + "de"], d[k + "ih"]] for k in "XZM"] + [[0.0, 0.0]])
     return E, Ap, Bp
 
 
@@ -110,8 +89,7 @@ def lateral_descriptor(ac: AircraftData, heading: bool = False) -> tuple[np.ndar
     """
     d = dimensional_derivatives(ac)
     inertia = stability_inertia(ac)
-    A1 = inertia["Ixz"] / inertia["Ixx"]
-    B1 = inertia["Ixz"] / inertia["Izz"]
+    A1, B1 = inertia["Ixz"] / inertia["Ixx"], inertia["Ixz"] / inertia["Izz"]
     U, g, th = ac.V, ac.g, ac.theta1
     E = _matrix(
         [
@@ -131,54 +109,36 @@ def lateral_descriptor(ac: AircraftData, heading: bool = False) -> tuple[np.ndar
             [0.0, 0.0, 1.0 / np.cos(th), 0.0, 0.0],
         ]
     )
-    Bp = _matrix(
-        [
-            [d["Yda"], d["Ydr"]],
-            [d["Lda"], d["Ldr"]],
-            [d["Nda"], d["Ndr"]],
-            [0.0, 0.0],
-            [0.0, 0.0],
-        ]
-    )
+    Bp = _matrix([[d[k + "da"], d[k + "dr"]] for k in "YLN"] + [[0.0, 0.0], [0.0, 0.0]])
     n = 5 if heading else 4
     return E[..., :n, :n], Ap[..., :n, :n], Bp[..., :n, :]
-
-
-def _solve(E, Ap, Bp):
-    return np.linalg.solve(E, Ap), np.linalg.solve(E, Bp)
 
 
 def longitudinal_matrices(ac: AircraftData) -> tuple[np.ndarray, np.ndarray]:
     """State and input matrices ``(A, B)`` of the longitudinal model.
 
-    States ``[u, alpha, q, theta]`` (m/s, rad, rad/s, rad); inputs
-    ``[de, ih]`` (rad).
+    States ``[u, alpha, q, theta]`` (m/s, rad, rad/s, rad); inputs ``[de, ih]`` (rad).
     """
-    return _solve(*longitudinal_descriptor(ac))
+    E, Ap, Bp = longitudinal_descriptor(ac)
+    return np.linalg.solve(E, Ap), np.linalg.solve(E, Bp)
 
 
 def lateral_matrices(ac: AircraftData, heading: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """State and input matrices ``(A, B)`` of the lateral-directional model.
 
-    States ``[beta, p, r, phi]`` (rad, rad/s, rad/s, rad), plus ``psi`` (rad)
-    if ``heading``; inputs ``[da, dr]`` (rad).
+    States ``[beta, p, r, phi]`` (rad, rad/s, rad/s, rad), plus ``psi`` (rad) if ``heading``; inputs ``[da, dr]``
+    (rad).
     """
-    return _solve(*lateral_descriptor(ac, heading))
+    E, Ap, Bp = lateral_descriptor(ac, heading)
+    return np.linalg.solve(E, Ap), np.linalg.solve(E, Bp)
 
 
 def _ss(A, B, states, inputs, name):
     import control
 
-    n = len(states)
+    n, m = len(states), len(inputs)
     return control.ss(
-        A,
-        B,
-        np.eye(n),
-        np.zeros((n, len(inputs))),
-        states=list(states),
-        inputs=list(inputs),
-        outputs=list(states),
-        name=name,
+        A, B, np.eye(n), np.zeros((n, m)), states=list(states), inputs=list(inputs), outputs=list(states), name=name
     )
 
 

@@ -1,10 +1,9 @@
 """The rigid-body equations of motion of :func:`flightdyn.derivation.newton_euler`, compiled.
 
-The loads are inputs, split into a part without the :math:`\\dot\\alpha` terms
-and a part per unit :math:`\\dot\\alpha` (:mod:`flightdyn.aerodynamics`);
-:math:`\\dot\\alpha = (U\\dot W - W\\dot U)/(U^2 + W^2)` is eliminated
-symbolically, so the rates are explicit.  The compiled functions are built
-with SymPy on first use (about a second) and cached.
+The loads are inputs, split into a part without the :math:`\\dot\\alpha` terms and a part per unit
+:math:`\\dot\\alpha` (:mod:`flightdyn.aerodynamics`); :math:`\\dot\\alpha = (U\\dot W - W\\dot U)/(U^2 + W^2)` is
+eliminated symbolically, so the rates are explicit.  The compiled functions are built with SymPy on first use (about
+a second) and cached.
 """
 
 from __future__ import annotations
@@ -30,12 +29,10 @@ def equations() -> dict:
     Returns
     -------
     dict
-        ``"state"``: the symbols :math:`U, V, W, P, Q, R, \\Phi, \\Theta, \\Psi`;
-        ``"loads"``, ``"loads_alphadot"``: six symbols each (the loads without
-        the :math:`\\dot\\alpha` terms, and per unit :math:`\\dot\\alpha`);
-        ``"params"``: :math:`m, g, I_{xx}, I_{yy}, I_{zz}, I_{xz}`;
-        ``"rates"``: the twelve state rates (the last three are north, east
-        and altitude rates) with :math:`\\dot\\alpha` eliminated;
+        ``"state"``: the symbols :math:`U, V, W, P, Q, R, \\Phi, \\Theta, \\Psi`; ``"loads"``,
+        ``"loads_alphadot"``: six symbols each (the loads without the :math:`\\dot\\alpha` terms, and per unit
+        :math:`\\dot\\alpha`); ``"params"``: :math:`m, g, I_{xx}, I_{yy}, I_{zz}, I_{xz}`; ``"rates"``: the twelve
+        state rates (the last three are north, east and altitude rates) with :math:`\\dot\\alpha` eliminated;
         ``"alphadot"``: :math:`\\dot\\alpha` itself.
     """
     import sympy as sp
@@ -48,25 +45,12 @@ def equations() -> dict:
     loads = sp.symbols("X_0 Y_0 Z_0 L_0 M_0 N_0", real=True)
     per_ad = sp.symbols("X_a Y_a Z_a L_a M_a N_a", real=True)
     ad = sp.Symbol("alphadot_", real=True)
-    total = {
-        s.XA: loads[0] + per_ad[0] * ad,
-        s.YA: loads[1] + per_ad[1] * ad,
-        s.ZA: loads[2] + per_ad[2] * ad,
-        s.LA: loads[3] + per_ad[3] * ad,
-        s.MA: loads[4] + per_ad[4] * ad,
-        s.NA: loads[5] + per_ad[5] * ad,
-        s.XT: 0,
-        s.YT: 0,
-        s.ZT: 0,
-        s.LT: 0,
-        s.MT: 0,
-        s.NT: 0,
-    }
+    total = {load: loads[i] + per_ad[i] * ad for i, load in enumerate((s.XA, s.YA, s.ZA, s.LA, s.MA, s.NA))}
+    total.update(dict.fromkeys((s.XT, s.YT, s.ZT, s.LT, s.MT, s.NT), 0))
     rates = [ne[k].rhs.xreplace(total) for k in dv.SOLVED_KEYS]
     # alphadot = (U Wdot - W Udot)/(U^2 + W^2), with Udot, Wdot linear in alphadot: solve.
     implicit = ad * (s.U**2 + s.W**2) - (s.U * rates[2] - s.W * rates[0])
-    slope = sp.diff(implicit, ad)
-    alphadot = -implicit.xreplace({ad: 0}) / slope
+    alphadot = -implicit.xreplace({ad: 0}) / sp.diff(implicit, ad)
     rates = [r.xreplace({ad: alphadot}) for r in rates]
     north, east, down = ne.extra["earth_velocity"]
     return {
@@ -84,20 +68,15 @@ def _compiled() -> Callable:
     import sympy as sp
 
     e = equations()
-    return sp.lambdify(
-        [e["state"], e["loads"], e["loads_alphadot"], e["params"]],
-        e["rates"] + [e["alphadot"]],
-        modules="math",
-        cse=True,
-    )
+    args = [e[k] for k in ("state", "loads", "loads_alphadot", "params")]
+    return sp.lambdify(args, e["rates"] + [e["alphadot"]], modules="math", cse=True)
 
 
 @lru_cache(maxsize=1)
 def _compiled_navigation() -> Callable:
-    import sympy as sp
+    from sympy import lambdify
 
-    e = equations()
-    return sp.lambdify([e["state"]], e["rates"][9:], modules="numpy", cse=True)
+    return lambdify([equations()["state"]], equations()["rates"][9:], modules="numpy", cse=True)
 
 
 def earth_velocity(u, v, w, phi, theta, psi):
@@ -118,24 +97,15 @@ class RigidBody:
     m : float
         Mass, kg.
     inertia : mapping
-        ``Ixx, Iyy, Izz, Ixz`` in the body axes the states use, kg m²
-        (:math:`I_{xz} = \\int xz\\,dm`).
+        ``Ixx, Iyy, Izz, Ixz`` in the body axes the states use, kg m² (:math:`I_{xz} = \\int xz\\,dm`).
     g : float
         Gravity, m/s².
     """
 
     def __init__(self, m: float, inertia, g: float):
-        self.m = float(m)
-        self.g = float(g)
+        self.m, self.g = float(m), float(g)
         self.inertia = {k: float(inertia[k]) for k in ("Ixx", "Iyy", "Izz", "Ixz")}
-        self._params = [
-            self.m,
-            self.g,
-            self.inertia["Ixx"],
-            self.inertia["Iyy"],
-            self.inertia["Izz"],
-            self.inertia["Ixz"],
-        ]
+        self._params = [self.m, self.g, *self.inertia.values()]
         self._f = _compiled()
 
     def rates(
@@ -150,9 +120,8 @@ class RigidBody:
         loads : sequence of 6 float
             :data:`LOADS` without the :math:`\\dot\\alpha` terms.
         loads_alphadot : sequence of 6 float
-            The loads per unit :math:`\\dot\\alpha` (rad/s), e.g. the
-            :math:`C_{L_{\\dot\\alpha}}` lift and :math:`C_{m_{\\dot\\alpha}}`
-            moment.
+            The loads per unit :math:`\\dot\\alpha` (rad/s), e.g. the :math:`C_{L_{\\dot\\alpha}}` lift and
+            :math:`C_{m_{\\dot\\alpha}}` moment.
 
         Returns
         -------

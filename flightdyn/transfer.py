@@ -1,10 +1,10 @@
 """Transfer functions of the linear models in factored form, and approximations of their zeros.
 
-:func:`factors` gives :math:`G(s) = k\\prod_i (s - z_i)/\\prod_j (s - p_j)` for the pairs of
-:data:`PAIRS`: the zeros are the invariant zeros (:func:`control.zeros`) and :math:`k` the first
-non-zero Markov parameter :math:`CA^{r-1}B` (:math:`r` the relative degree).  The ``*_zeros``
-functions are low-order approximations of the zeros, 1/s, for level flight; the lateral ones use
-the primed derivatives (:func:`flightdyn.derivatives.primed_derivatives`).
+:func:`factors` gives :math:`G(s) = k\\prod_i (s - z_i)/\\prod_j (s - p_j)` for the pairs of :data:`PAIRS`: the
+zeros are the invariant zeros (:func:`control.zeros`) and :math:`k` the first non-zero Markov parameter
+:math:`CA^{r-1}B` (:math:`r` the relative degree).  The ``*_zeros`` functions are low-order approximations of the
+zeros, 1/s, for level flight; the lateral ones use the primed derivatives
+(:func:`flightdyn.derivatives.primed_derivatives`).
 """
 
 from __future__ import annotations
@@ -22,8 +22,7 @@ __all__ = [
     "beta_zeros", "r_zeros", "APPROXIMATIONS", "approximate_zeros",
 ]  # fmt: skip
 
-#: The transfer functions: key -> (group, output, input, description).  ``h/de`` is ``hdot/de``
-#: divided by ``s``.
+#: The transfer functions: key -> (group, output, input, description).  ``h/de`` is ``hdot/de`` divided by ``s``.
 PAIRS = {
     "theta/de": ("longitudinal", "theta", "de", "pitch attitude to elevator"),
     "u/de": ("longitudinal", "u", "de", "speed to elevator"),
@@ -44,8 +43,8 @@ class Factors:
     key : str
         The key of :data:`PAIRS`.
     gain : float
-        :math:`k`, the numerator's leading coefficient over the monic characteristic polynomial
-        (output per input times s^(n-m)).
+        :math:`k`, the numerator's leading coefficient over the monic characteristic polynomial (output per input
+        times s^(n-m)).
     zeros, poles : numpy.ndarray
         Sorted by real part, then imaginary part.
     """
@@ -81,9 +80,9 @@ class Factors:
 def system(ac: AircraftData, group: str):
     """The state-space model of ``group`` the transfer functions are taken from.
 
-    ``"longitudinal"``: :func:`flightdyn.augmentation.longitudinal_with_thrust` (outputs
-    ``u, alpha, q, theta, hdot``; inputs ``de, ih, CTx``); ``"lateral"``:
-    :func:`flightdyn.lateral <flightdyn.linear.lateral>`.  Anything else raises ``ValueError``.
+    ``"longitudinal"``: :func:`flightdyn.augmentation.longitudinal_with_thrust` (outputs ``u, alpha, q, theta, hdot``;
+    inputs ``de, ih, CTx``); ``"lateral"``: :func:`flightdyn.lateral <flightdyn.linear.lateral>`.  Anything else
+    raises ``ValueError``.
     """
     if group == "longitudinal":
         from .augmentation import longitudinal_with_thrust
@@ -114,8 +113,7 @@ def factors(ac: AircraftData, key: str) -> Factors:
     if key not in PAIRS:
         raise ValueError(f"unknown transfer function {key!r}: expected one of {', '.join(PAIRS)}")
     group, out, inp, _ = PAIRS[key]
-    sys = system(ac, group)
-    sub = sys[[out], [inp]]
+    sub = system(ac, group)[[out], [inp]]
     A = np.asarray(sub.A, dtype=float)
     b = np.asarray(sub.B, dtype=float)[:, 0]
     c = np.asarray(sub.C, dtype=float)[0]
@@ -142,45 +140,36 @@ def theta_zeros(ac: AircraftData) -> np.ndarray:
         -\\frac{1}{T_{\\theta_1}} = X_u + X_{T_u} - \\frac{X_\\alpha Z_u}{Z_\\alpha} .
     """
     d = dimensional_derivatives(ac)
-    Xu = d["Xu"] + d["XTu"]
-    return np.array([d["Zalpha"] / ac.V, Xu - d["Xalpha"] * d["Zu"] / d["Zalpha"]])
+    return np.array([d["Zalpha"] / ac.V, d["Xu"] + d["XTu"] - d["Xalpha"] * d["Zu"] / d["Zalpha"]])
 
 
 def u_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zero of :math:`u/\\delta_e`, :math:`gZ_\\alpha/(U_1(g - X_\\alpha))`, 1/s (one element).
-
-    The fast zero from :math:`Z_{\\delta_e}` is left out.
-    """
+    """Approximate zero of :math:`u/\\delta_e`, :math:`gZ_\\alpha/(U_1(g - X_\\alpha))`, 1/s (one element); the fast
+    zero from :math:`Z_{\\delta_e}` is left out."""
     d = dimensional_derivatives(ac)
     return np.array([ac.g * d["Zalpha"] / (ac.V * (ac.g - d["Xalpha"]))])
 
 
 def alpha_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zeros of :math:`\\alpha/\\delta_e`, 1/s (three).
-
-    The roots of :math:`s^2 - (X_u + X_{T_u})s - gZ_u/U_1` and :math:`-U_1M_{\\delta_e}/Z_{\\delta_e}`.
-    """
+    """Approximate zeros of :math:`\\alpha/\\delta_e`, 1/s (three): the roots of
+    :math:`s^2 - (X_u + X_{T_u})s - gZ_u/U_1` and :math:`-U_1M_{\\delta_e}/Z_{\\delta_e}`."""
     d = dimensional_derivatives(ac)
     pair = np.roots([1.0, -(d["Xu"] + d["XTu"]), -ac.g * d["Zu"] / ac.V])
     return _sorted(np.append(pair, -ac.V * d["Mde"] / d["Zde"]))
 
 
 def hdot_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zeros of :math:`\\dot h/\\delta_e` (and :math:`h/\\delta_e`), 1/s (two).
-
-    The roots of :math:`s^2 - (M_q + M_{\\dot\\alpha})s - M_\\alpha + Z_\\alpha M_{\\delta_e}/Z_{\\delta_e}`
-    (short-period approximation); one is positive when the constant term is negative.
-    """
+    """Approximate zeros of :math:`\\dot h/\\delta_e` (and :math:`h/\\delta_e`), 1/s (two): the roots of
+    :math:`s^2 - (M_q + M_{\\dot\\alpha})s - M_\\alpha + Z_\\alpha M_{\\delta_e}/Z_{\\delta_e}` (short-period
+    approximation); one is positive when the constant term is negative."""
     d = dimensional_derivatives(ac)
     return _sorted(np.roots([1.0, -(d["Mq"] + d["Malphadot"]), -d["Malpha"] + d["Zalpha"] * d["Mde"] / d["Zde"]]))
 
 
 def phi_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zeros of :math:`\\phi/\\delta_a`, 1/s (two).
-
-    The roots of :math:`s^2 - (N'_r + Y_\\beta/U_1 - \\kappa L'_r)s + N'_\\beta - \\kappa L'_\\beta`,
-    :math:`\\kappa = N'_{\\delta_a}/L'_{\\delta_a}`.
-    """
+    """Approximate zeros of :math:`\\phi/\\delta_a`, 1/s (two): the roots of
+    :math:`s^2 - (N'_r + Y_\\beta/U_1 - \\kappa L'_r)s + N'_\\beta - \\kappa L'_\\beta`,
+    :math:`\\kappa = N'_{\\delta_a}/L'_{\\delta_a}`."""
     p = primed_derivatives(ac)
     d = dimensional_derivatives(ac)
     kappa = p["Nda"] / p["Lda"]
@@ -188,11 +177,8 @@ def phi_zeros(ac: AircraftData) -> np.ndarray:
 
 
 def beta_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zeros of :math:`\\beta/\\delta_r`, 1/s.
-
-    The roots of :math:`s^2 - L'_p s - gL'_r/U_1`, and :math:`U_1N'_{\\delta_r}/Y_{\\delta_r}` when
-    :math:`Y_{\\delta_r} \\ne 0` (two or three zeros).
-    """
+    """Approximate zeros of :math:`\\beta/\\delta_r`, 1/s: the roots of :math:`s^2 - L'_p s - gL'_r/U_1`, and
+    :math:`U_1N'_{\\delta_r}/Y_{\\delta_r}` when :math:`Y_{\\delta_r} \\ne 0` (two or three zeros)."""
     p = primed_derivatives(ac)
     d = dimensional_derivatives(ac)
     pair = np.roots([1.0, -p["Lp"], -ac.g * p["Lr"] / ac.V])
@@ -201,10 +187,8 @@ def beta_zeros(ac: AircraftData) -> np.ndarray:
 
 
 def r_zeros(ac: AircraftData) -> np.ndarray:
-    """Approximate zeros of :math:`r/\\delta_r`, 1/s (three).
-
-    The roots of :math:`s^2 - (Y_\\beta/U_1)s + gL'_\\beta/(U_1L'_p)`, and :math:`L'_p`.
-    """
+    """Approximate zeros of :math:`r/\\delta_r`, 1/s (three): the roots of
+    :math:`s^2 - (Y_\\beta/U_1)s + gL'_\\beta/(U_1L'_p)`, and :math:`L'_p`."""
     p = primed_derivatives(ac)
     d = dimensional_derivatives(ac)
     pair = np.roots([1.0, -d["Ybeta"] / ac.V, ac.g * p["Lbeta"] / (ac.V * p["Lp"])])
@@ -212,15 +196,7 @@ def r_zeros(ac: AircraftData) -> np.ndarray:
 
 
 #: The approximation of each transfer function's zeros.
-APPROXIMATIONS = {
-    "theta/de": theta_zeros,
-    "u/de": u_zeros,
-    "alpha/de": alpha_zeros,
-    "h/de": hdot_zeros,
-    "phi/da": phi_zeros,
-    "beta/dr": beta_zeros,
-    "r/dr": r_zeros,
-}
+APPROXIMATIONS = dict(zip(PAIRS, (theta_zeros, u_zeros, alpha_zeros, hdot_zeros, phi_zeros, beta_zeros, r_zeros)))
 
 
 def approximate_zeros(ac: AircraftData, key: str) -> np.ndarray:
