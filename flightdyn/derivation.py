@@ -463,7 +463,12 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     -------
     StateSpaceForm
         :math:`E` is the Jacobian of ``lhs - rhs`` by the rates, :math:`A'` and :math:`B'` minus its Jacobians by the
-        states and inputs.  ``AssertionError`` if the equations are not linear.
+        states and inputs.
+
+    Raises
+    ------
+    ValueError
+        If the equations are not linear in the states, their rates and the inputs.
     """
     tidy = tidy or _grouped
     rates = [_RATE[x] for x in states]
@@ -471,7 +476,7 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     E, Ap, Bp = res.jacobian(rates), -res.jacobian(states), -res.jacobian(inputs)
     check = sp.expand(res - (E * sp.Matrix(rates) - Ap * sp.Matrix(states) - Bp * sp.Matrix(inputs)))
     if any(c != 0 for c in check):
-        raise AssertionError(f"{name}: the equations are not linear in the states and inputs")
+        raise ValueError(f"{name}: the equations are not linear in the states and inputs")
     Einv = E.inv()
     A, B = (Einv * Ap).applyfunc(tidy), (Einv * Bp).applyfunc(tidy)
     matrices = map(sp.ImmutableMatrix, (E, Ap, Bp, A, B))

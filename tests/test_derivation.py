@@ -586,3 +586,12 @@ def test_every_erratum_has_a_regression_test():
     names = [n for n in globals() if n.startswith("test_")]
     for e in ERRATA:
         assert any(n.startswith(f"test_{e.id}_") for n in names), e.id
+
+
+def test_a_nonlinear_system_is_refused_by_the_state_space_builder():
+    u, q, de = S.u, S.q, S.de
+    nonlinear = {"u": sp.Eq(S.udot, -u + q**2), "q": sp.Eq(S.qdot, -q + de)}
+    with pytest.raises(ValueError, match="toy: the equations are not linear"):
+        dv.descriptor_form("toy", nonlinear, [u, q], [de], ["u", "q"], ["de"])
+    linear = dv.descriptor_form("toy", dict(nonlinear, u=sp.Eq(S.udot, -u + q)), [u, q], [de], ["u", "q"], ["de"])
+    assert linear.A == sp.Matrix([[-1, 1], [0, -1]]) and linear.B == sp.Matrix([[0], [1]])
