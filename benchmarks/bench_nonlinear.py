@@ -27,7 +27,8 @@ from flightdyn import nonlinear as nl
 
 def run(ac, duration, t_eval):
     model = nl.NonlinearModel(ac)
-    mode = fd.longitudinal_modes(model.trim.data_at_trim)["phugoid"]
+    trimmed = getattr(model.trim, "data_at_trim", None) or model.trim.aircraft  # .aircraft in older revisions
+    mode = fd.longitudinal_modes(trimmed)["phugoid"]
     x0 = nl.mode_initial_state(model, mode, math.radians(1.0))
     return nl.simulate(model, x0, duration, t_eval=t_eval)
 

@@ -170,11 +170,12 @@ class NonlinearModel:
 
         ``controls(t)``, if given, returns increments from trim keyed by :data:`CONTROLS`.
         """
-        at_trim = (self.trim.de, self.trim.ih, 0.0, 0.0, self._CTx)
+        tr = self.trim
         if controls is None:
-            return self.accelerations(x, *at_trim, 0.0)[0]
+            return self.accelerations(x, tr.de, tr.ih, 0.0, 0.0, self._CTx, 0.0)[0]
         c = controls(t)
-        return self.accelerations(x, *(s + c.get(k, 0.0) for s, k in zip(at_trim, CONTROLS)), c.get("N", 0.0))[0]
+        de, ih, da, dr, ctx = (s + c.get(k, 0.0) for s, k in zip((tr.de, tr.ih, 0.0, 0.0, self._CTx), CONTROLS))
+        return self.accelerations(x, de, ih, da, dr, ctx, c.get("N", 0.0))[0]
 
     # -- the linearisation -----------------------------------------------
     def _perturbation_rates(self, z, c) -> np.ndarray:

@@ -149,7 +149,12 @@ class Motion:
 
 
 def mode_summary(mode: Mode) -> str:
-    """The mode's figures in one line of text, three significant digits (e.g. ``"ωn 1.14 rad/s, ζ 0.468, T 6.2 s"``)."""
+    """The mode's figures in one line of text, to three significant digits.
+
+    >>> import flightdyn as fd
+    >>> mode_summary(find_mode(fd.load("b747-200-cruise"), "short-period"))
+    'ωn 1.24 rad/s, ζ 0.468, T 5.73 s, t½ 1.19 s'
+    """
     parts = [f"ωn {mode.wn:.3g} rad/s", f"ζ {mode.zeta:.3g}", f"T {mode.period:.3g} s"] if mode.wn is not None else []
     for label, value in (("τ", mode.tau), ("t½", mode.t_half), ("t2", mode.t_double)):
         if value is not None:
@@ -397,7 +402,11 @@ def magnification(largest: float, length: float = FUSELAGE_LENGTH) -> float:
 
 
 def magnification_text(k: float) -> str:
-    """A magnification factor as printed in titles: ``"×20"``, or ``"×0.5 (1/2 of true size)"``."""
+    """A magnification factor as printed in titles.
+
+    >>> magnification_text(20), magnification_text(0.5)
+    ('×20', '×0.5 (1/2 of true size)')
+    """
     return f"×{k:g}" if k >= 1 else f"×{k:g} (1/{1 / k:g} of true size)"
 
 
