@@ -468,7 +468,8 @@ def descriptor_form(name, equations, states, inputs, state_names, input_names, t
     Raises
     ------
     ValueError
-        If the equations are not linear in the states, their rates and the inputs.
+        If the equations are not linear in the states, their rates and the inputs, or if :math:`E` is singular (the
+        rates cannot be solved for).
     """
     tidy = tidy or _grouped
     rates = [_RATE[x] for x in states]

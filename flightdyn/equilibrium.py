@@ -885,9 +885,11 @@ def zero_sideslip_bank(
 
     Raises
     ------
+    PropulsionError
+        If the data have no ``[propulsion]`` section.
     ValueError
-        For an unknown engine, a speed that is not positive, a negative thrust, or if no bank balances the
-        controls' side force.
+        For an unknown engine, a single-engine airplane, a speed that is not a positive finite number, a thrust that
+        is negative or not finite, or if no bank balances the controls' side force.
     """
     prop = _propulsion(ac)
     engine = critical_engine(ac) if engine is None else _engine(ac, engine)

@@ -2,7 +2,7 @@
 
 A recording is a :class:`Scene`: airplanes with their attitude and position over time in earth
 axes (north, east, down), and time plots.  :mod:`flightdyn.viz` logs a scene to rerun;
-:func:`flightdyn.airframe.draw` draws one frame with matplotlib.
+:func:`flightdyn.airframe.draw` draws one airplane at one sample's attitude and position on matplotlib 3-D axes.
 
 :data:`RECORDINGS` holds the modes and control responses any airplane has.  A mode starts the
 linear model on the real part of the mode's eigenvector, scaled to :data:`PEAK_ATTITUDE_DEG`, and
@@ -50,8 +50,10 @@ class Recording:
     title : str
     kind : str
         ``"mode"`` or ``"response"`` (another registry may have its own kinds).
-    duration, speedup : float
-        Simulated time, s; playback speed, seconds of simulated time per second of viewing.
+    duration : float
+        Simulated time, s.
+    speedup : float
+        Playback speed: seconds of simulated time per second of viewing.
     mode : str
         For a mode recording: the key of :data:`flightdyn.modes.MODES`.
     control : tuple
@@ -402,7 +404,7 @@ def magnification(largest: float, length: float = FUSELAGE_LENGTH) -> float:
 
 
 def magnification_text(k: float) -> str:
-    """A magnification factor as printed in titles.
+    """A magnification factor as text, as a mode scene's description prints it.
 
     >>> magnification_text(20), magnification_text(0.5)
     ('×20', '×0.5 (1/2 of true size)')
