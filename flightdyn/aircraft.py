@@ -278,10 +278,6 @@ _COEFFICIENTS = tuple(k for s in ("steady", "longitudinal", "lateral", "control"
 _LIMITS = tuple(SCHEMA["limits"])
 
 
-def _field(key: str) -> str:
-    return f"{SECTION_OF[key]}.{key}"
-
-
 T = TypeVar("T")
 
 
@@ -552,57 +548,76 @@ def physical_violations(values: Mapping[str, Any]):
     Yields ``(field, bad, expected)`` for each check that fails anywhere: ``field`` is
     ``section.key``, ``bad`` a boolean array (the cases that fail), ``expected`` a sentence.
     """
-
-    def checks():  # every check, failed or not
-        for key in _KEYS:
-            x = np.asarray(values[key], dtype=float)
-            bad = np.isnan(x) if key in _LIMITS else ~np.isfinite(x)
-            yield _field(key), bad, "expected a finite number, not NaN or infinity"
-        for key in _POSITIVE:
-            yield _field(key), ~(np.asarray(values[key]) > 0), "expected a positive value"
-        for key, (low, high, what) in _PLAUSIBLE.items():
-            x = np.asarray(values[key])
-            expected = f"no airplane has this value: expected {what}, between {low:g} and {high:g}"
-            yield _field(key), ~((x >= low) & (x <= high)), expected
-        coefficient = (
-            f"no airplane has this value: expected a coefficient of magnitude at most {COEFFICIENT_BOUND:g} "
-            "(per radian for a derivative)"
-        )
-        for key in _COEFFICIENTS:
-            yield _field(key), ~(np.abs(np.asarray(values[key])) <= COEFFICIENT_BOUND), coefficient
-        angle = "expected an angle between -90 and 90 deg (radians if a plain number)"
-        for key in ("alpha", "gamma"):
-            yield f"flight_condition.{key}", ~(np.abs(np.asarray(values[key])) < math.pi / 2), angle
-        for key in _LIMITS:
-            x = np.asarray(values[key], dtype=float)
-            yield f"limits.{key}", np.isfinite(x) & ~(np.abs(x) <= math.pi / 2), angle
-        for low, high in (("de_min", "de_max"), ("ih_min", "ih_max")):
-            bad = ~((np.asarray(values[low]) <= 0) & (np.asarray(values[high]) >= 0))
+    for key in _KEYS:
+        x = np.asarray(values[key], dtype=float)
+        bad = np.isnan(x) if key in _LIMITS else ~np.isfinite(x)
+        if np.any(bad):
+            yield f"{SECTION_OF[key]}.{key}", bad, "expected a finite number, not NaN or infinity"
+    for key in _POSITIVE:
+        bad = ~(np.asarray(values[key]) > 0)
+        if np.any(bad):
+            yield f"{SECTION_OF[key]}.{key}", bad, "expected a positive value"
+    for key, (low, high, what) in _PLAUSIBLE.items():
+        x = np.asarray(values[key])
+        bad = ~((x >= low) & (x <= high))
+        if np.any(bad):
+            yield (
+                f"{SECTION_OF[key]}.{key}",
+                bad,
+                f"no airplane has this value: expected {what}, between {low:g} and {high:g}",
+            )
+    for key in _COEFFICIENTS:
+        bad = ~(np.abs(np.asarray(values[key])) <= COEFFICIENT_BOUND)
+        if np.any(bad):
+            yield (
+                f"{SECTION_OF[key]}.{key}",
+                bad,
+                f"no airplane has this value: expected a coefficient of magnitude at most {COEFFICIENT_BOUND:g} "
+                "(per radian for a derivative)",
+            )
+    for key in ("alpha", "gamma"):
+        bad = ~(np.abs(np.asarray(values[key])) < math.pi / 2)
+        if np.any(bad):
+            yield (
+                f"flight_condition.{key}",
+                bad,
+                "expected an angle between -90 and 90 deg (radians if a plain number)",
+            )
+    for key in _LIMITS:
+        x = np.asarray(values[key], dtype=float)
+        bad = np.isfinite(x) & ~(np.abs(x) <= math.pi / 2)
+        if np.any(bad):
+            yield f"limits.{key}", bad, "expected an angle between -90 and 90 deg (radians if a plain number)"
+    for low, high in (("de_min", "de_max"), ("ih_min", "ih_max")):
+        bad = ~((np.asarray(values[low]) <= 0) & (np.asarray(values[high]) >= 0))
+        if np.any(bad):
             yield f"limits.{low}", bad, f"expected {low} <= 0 <= {high}: the travel includes the neutral position"
-        for key in ("da_max", "dr_max"):
-            yield f"limits.{key}", ~(np.asarray(values[key]) > 0), "expected a positive travel"
-        bad = ~(np.asarray(values["alpha_max"]) > np.asarray(values["alpha"]))
+    for key in ("da_max", "dr_max"):
+        bad = ~(np.asarray(values[key]) > 0)
+        if np.any(bad):
+            yield f"limits.{key}", bad, "expected a positive travel"
+    bad = ~(np.asarray(values["alpha_max"]) > np.asarray(values["alpha"]))
+    if np.any(bad):
         yield "limits.alpha_max", bad, "expected an angle above the steady angle of attack alpha"
-        # a rigid body: positive definite inertia tensor, principal moments with I1 + I2 >= I3
-        ixx, iyy, izz, ixz = (np.asarray(values[k], dtype=float) for k in ("Ixx", "Iyy", "Izz", "Ixz"))
-        principal = principal_inertias(ixx, iyy, izz, ixz)
-        bad = (ixx * izz - ixz * ixz <= 0) | (principal[..., 0] <= 0)
+    # a rigid body: positive definite inertia tensor, principal moments with I1 + I2 >= I3
+    ixx, iyy, izz, ixz = (np.asarray(values[k], dtype=float) for k in ("Ixx", "Iyy", "Izz", "Ixz"))
+    principal = principal_inertias(ixx, iyy, izz, ixz)
+    bad = (ixx * izz - ixz * ixz <= 0) | (principal[..., 0] <= 0)
+    if np.any(bad):
         yield (
             "mass.Ixz",
             bad,
             "no rigid body has this inertia tensor: need Ixz^2 < Ixx*Izz so that the tensor is positive definite",
         )
-        if not np.any(bad):
-            yield (
-                "mass",
-                principal[..., 0] + principal[..., 1] < principal[..., 2] * (1 - 1e-9),
-                "no rigid body has these inertias: the two smaller principal moments must add up "
-                "to at least the largest (triangle inequality)",
-            )
-
-    for fld, bad, expected in checks():
-        if np.any(bad):
-            yield fld, bad, expected
+        return
+    bad = principal[..., 0] + principal[..., 1] < principal[..., 2] * (1 - 1e-9)
+    if np.any(bad):
+        yield (
+            "mass",
+            bad,
+            "no rigid body has these inertias: the two smaller principal moments must add up "
+            "to at least the largest (triangle inequality)",
+        )
 
 
 def _hint(key: str, value: float, written: Any) -> str:
