@@ -298,3 +298,12 @@ def test_show_plays_an_rrd_file(ac, rrd_dir, monkeypatch, tmp_path):
     t_sent, q_sent = received()
     np.testing.assert_array_equal(t_sent, t_file)
     np.testing.assert_allclose(q_sent, q_file, rtol=0, atol=0)
+
+
+def test_the_mode_summary_prints_the_figures_of_the_state_matrix_s_roots(ac):
+    # independent of the mode namer: the short period is the faster complex pair of the longitudinal A
+    lam = np.linalg.eigvals(longitudinal_matrices(ac)[0])
+    top = max((z for z in lam if z.imag > 0), key=abs)
+    wn, zeta = abs(top), -top.real / abs(top)
+    expected = f"ωn {wn:.3g} rad/s, ζ {zeta:.3g}, T {2 * math.pi / top.imag:.3g} s, t½ {math.log(2) / -top.real:.3g} s"
+    assert recordings.mode_summary(recordings.find_mode(ac, "short-period")) == expected
